@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(lineloc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LINELOC_WERROR "Treat warnings as errors" OFF)
+set(LINELOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+option(LINELOC_BUILD_BENCH "Build Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+if(LINELOC_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(LINELOC_SANITIZE)
+  add_compile_options(-fsanitize=${LINELOC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${LINELOC_SANITIZE})
+endif()
+if(CMAKE_BUILD_TYPE MATCHES "Rel")
+  add_compile_options(-O2)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(EXPAT REQUIRED)
+find_package(Threads REQUIRED)
+find_path(OSMIUM_INCLUDE_DIR osmium/osm.hpp REQUIRED)
+
+include_directories(${PROJECT_SOURCE_DIR})
+set(LINELOC_DEFAULT_MAP "${PROJECT_SOURCE_DIR}/config/maps/campus.yaml")
+
+# core/: pure algorithms and data types (DESIGN.md §1).
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+add_library(lineloc_core STATIC ${CORE_SOURCES})
+target_include_directories(lineloc_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${OSMIUM_INCLUDE_DIR})
+target_link_libraries(lineloc_core PUBLIC Eigen3::Eigen ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json
+                      ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT)
+
+# sim/: the simulated world. Depends on core only.
+file(GLOB_RECURSE SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
+add_library(lineloc_sim STATIC ${SIM_SOURCES})
+target_link_libraries(lineloc_sim PUBLIC lineloc_core)
+
+# tools/: the `lineloc` command. Everything but main.cpp goes in a library the tests link too.
+file(GLOB_RECURSE TOOLS_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
+list(FILTER TOOLS_SOURCES EXCLUDE REGEX ".*/tools/main\\.cpp$")
+add_library(lineloc_tools STATIC ${TOOLS_SOURCES})
+target_link_libraries(lineloc_tools PUBLIC lineloc_sim lineloc_core CLI11::CLI11 Threads::Threads)
+target_compile_definitions(lineloc_tools PUBLIC LINELOC_VERSION="${PROJECT_VERSION}"
+                           LINELOC_SOURCE_MAP="${LINELOC_DEFAULT_MAP}")
+add_executable(lineloc tools/main.cpp)
+target_link_libraries(lineloc PRIVATE lineloc_tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(LINELOC_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

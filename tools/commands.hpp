@@ -1,0 +1,19 @@
+// Each `lineloc` subcommand registers itself on the CLI11 app. A command's callback returns its exit code
+// through `exit_code` (0 ok, 1 runtime failure, 2 bad input) instead of calling exit().
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace lineloc::tools {
+
+struct CommandContext {
+  int exit_code = 0;
+};
+
+void register_map_command(CLI::App& app, CommandContext& ctx);     // map import | info | render
+void register_sim_command(CLI::App& app, CommandContext& ctx);     // sim
+void register_replay_command(CLI::App& app, CommandContext& ctx);  // replay
+void register_eval_command(CLI::App& app, CommandContext& ctx);    // eval
+void register_demo_command(CLI::App& app, CommandContext& ctx);    // demo (the README's main job)
+
+}  // namespace lineloc::tools

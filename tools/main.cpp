@@ -1,0 +1,25 @@
+// lineloc: the command-line companion of linelocd (offline tools now; socket client later).
+#include <iostream>
+
+#include "tools/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"lineloc: stereo localization against a line-drawing building map"};
+  app.set_version_flag("--version", std::string("lineloc ") + LINELOC_VERSION);
+  app.require_subcommand(1);
+  lineloc::tools::CommandContext ctx;
+  lineloc::tools::register_map_command(app, ctx);
+  lineloc::tools::register_sim_command(app, ctx);
+  lineloc::tools::register_replay_command(app, ctx);
+  lineloc::tools::register_eval_command(app, ctx);
+  lineloc::tools::register_demo_command(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "lineloc: " << e.what() << "\n";
+    return 1;
+  }
+  return ctx.exit_code;
+}
