@@ -3,11 +3,13 @@ include(GoogleTest)
 
 # One unit-test binary: every tests/unit/**/*_test.cpp.
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
-add_executable(unit_tests ${UNIT_TEST_SOURCES})
-target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
-target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
-                           LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-gtest_discover_tests(unit_tests PROPERTIES LABELS unit SKIP_RETURN_CODE 77 DISCOVERY_TIMEOUT 60)
+if(UNIT_TEST_SOURCES)
+  add_executable(unit_tests ${UNIT_TEST_SOURCES})
+  target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
+  target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+                             LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
+endif()
 
 # CLI-level tests: shell scripts that drive the real `lineloc` binary (bad inputs, end-to-end runs).
 file(GLOB CLI_TEST_SCRIPTS CONFIGURE_DEPENDS cli/*.sh)

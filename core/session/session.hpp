@@ -17,6 +17,8 @@ struct StampedPose {
   Pose2 pose;
 };
 
+// session.yaml `initial_pose: {x, y, sigma_xy, theta?, sigma_theta?}`: metres, and theta / sigma_theta in
+// RADIANS in the file as well as in memory (not degrees). sigma_theta requires theta.
 struct InitialPose {
   double x = 0;
   double y = 0;

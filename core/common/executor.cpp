@@ -1,0 +1,27 @@
+#include "core/common/executor.hpp"
+
+#include <algorithm>
+#include <opencv2/core/utility.hpp>
+
+namespace lineloc {
+
+void OpenCvExecutor::parallel_for(int n, const std::function<void(int, int)>& body) const {
+  if (n <= 0) return;
+  const int chunks = std::max(1, n / std::max(1, min_chunk_));
+  if (chunks == 1) {
+    body(0, n);
+    return;
+  }
+  cv::parallel_for_(cv::Range(0, chunks), [&](const cv::Range& r) {
+    const int begin = static_cast<int>(static_cast<long>(r.start) * n / chunks);
+    const int end = static_cast<int>(static_cast<long>(r.end) * n / chunks);
+    body(begin, end);
+  });
+}
+
+const Executor& serial_executor() {
+  static const SerialExecutor kSerial;
+  return kSerial;
+}
+
+}  // namespace lineloc

@@ -1,0 +1,59 @@
+// A precomputed distance-to-nearest-wall field over the map, the lookup table behind the point-based
+// likelihood field and the global search. Distances are stored quantized (uint8) so that the whole campus
+// fits in a few tens of MB and a lookup is one byte load.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/common/result.hpp"
+#include "core/geometry/types.hpp"
+#include "core/map/line_map.hpp"
+
+namespace lineloc {
+
+struct DistanceFieldOptions {
+  double resolution = 0.2;       // metres per cell
+  double distance_step = 0.05;   // metres per quantization step; 255 steps = the saturation distance
+  double margin = 45.0;          // metres of field around the map's extent (points seen beyond the map)
+  double inside_margin = 1.0;    // a cell is "deep inside" a building when inside and this far from walls
+  long max_cells = 400'000'000;  // refuse maps whose field would exceed this many cells
+};
+
+class DistanceField {
+ public:
+  static Result<DistanceField> build(const LineMap& map, const DistanceFieldOptions& options);
+
+  // Quantized distance (0..255) at world point p; 255 outside the field.
+  uint8_t quantized_at(double x, double y) const {
+    const long ix = static_cast<long>((x - origin_.x()) * inv_resolution_);
+    const long iy = static_cast<long>((y - origin_.y()) * inv_resolution_);
+    if (x < origin_.x() || y < origin_.y() || ix >= width_ || iy >= height_) return 255;
+    return cells_[static_cast<size_t>(iy * width_ + ix)];
+  }
+  double distance_at(double x, double y) const { return quantized_at(x, y) * options_.distance_step; }
+  // True when p lies inside a building polygon and farther than inside_margin from its walls: a place the
+  // robot cannot be (used as a prior on particle positions).
+  bool deep_inside(double x, double y) const;
+
+  const uint8_t* cells() const { return cells_.data(); }
+  long width() const { return width_; }
+  long height() const { return height_; }
+  const Vec2& origin() const { return origin_; }
+  double resolution() const { return options_.resolution; }
+  double inv_resolution() const { return inv_resolution_; }
+  double distance_step() const { return options_.distance_step; }
+  const Box2& map_extent() const { return map_extent_; }
+
+ private:
+  DistanceFieldOptions options_;
+  Vec2 origin_ = Vec2::Zero();
+  double inv_resolution_ = 5.0;
+  long width_ = 0;
+  long height_ = 0;
+  Box2 map_extent_;
+  std::vector<uint8_t> cells_;
+  std::vector<uint8_t> inside_;  // 1 where deep inside a building, same grid
+};
+
+}  // namespace lineloc

@@ -1,0 +1,102 @@
+#include "core/likelihood/field_likelihood.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lineloc {
+
+namespace {
+// Sigma bins are geometric from kSigmaMin by kSigmaRatio; enough to span 0.3 m .. 20 m.
+constexpr double kSigmaMin = 0.3;
+constexpr double kSigmaRatio = 1.08;
+constexpr int kSigmaBins = 56;
+
+int sigma_bin(double sigma) {
+  const int b =
+      static_cast<int>(std::lround(std::log(std::max(sigma, kSigmaMin) / kSigmaMin) / std::log(kSigmaRatio)));
+  return std::clamp(b, 0, kSigmaBins - 1);
+}
+double bin_sigma(int b) { return kSigmaMin * std::pow(kSigmaRatio, b); }
+}  // namespace
+
+Status validate(const FieldLikelihoodOptions& o) {
+  if (!(o.sigma_disparity_px > 0)) return Error{"likelihood.sigma_disparity_px must be positive"};
+  if (!(o.focal_px > 0) || !(o.baseline_m > 0))
+    return Error{"likelihood.focal_px and baseline_m must be positive"};
+  if (!(o.min_sigma > 0)) return Error{"likelihood.min_sigma must be positive"};
+  if (!(o.map_sigma >= 0)) return Error{"likelihood.map_sigma must be >= 0"};
+  if (!(o.floor > 0 && o.floor < 1)) return Error{"likelihood.floor must be in (0,1)"};
+  return ok_status();
+}
+
+FieldLikelihood::FieldLikelihood(const DistanceField& field, const FieldLikelihoodOptions& options)
+    : field_(field), options_(options) {}
+
+double FieldLikelihood::sigma_for_range(double range) const {
+  const double stereo =
+      range * range * options_.sigma_disparity_px / (options_.focal_px * options_.baseline_m);
+  return std::max(options_.min_sigma, stereo) + options_.map_sigma;
+}
+
+PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sigma_override) const {
+  PreparedScan p;
+  const size_t n = samples.samples.size();
+  p.x.reserve(n);
+  p.y.reserve(n);
+  p.weight.reserve(n);
+  p.lut_offset.reserve(n);
+  std::vector<int> bin_slot(kSigmaBins, -1);
+  double total = 0;
+  for (const ScanSample& s : samples.samples) {
+    const double sigma = std::max(sigma_for_range(s.range), min_sigma_override);
+    const int b = sigma_bin(sigma);
+    if (bin_slot[b] < 0) {
+      bin_slot[b] = static_cast<int>(p.lut.size());
+      const double bs = bin_sigma(b);
+      for (int q = 0; q < 256; ++q) {
+        const double d = q * field_.distance_step();
+        const double g = std::exp(-0.5 * d * d / (bs * bs));
+        p.lut.push_back(static_cast<float>(std::log(options_.floor + (1.0 - options_.floor) * g)));
+      }
+    }
+    p.x.push_back(s.x);
+    p.y.push_back(s.y);
+    p.weight.push_back(s.weight);
+    p.lut_offset.push_back(bin_slot[b]);
+    total += s.weight;
+  }
+  p.inv_total_weight = total > 0 ? 1.0 / total : 0.0;
+  return p;
+}
+
+double FieldLikelihood::score(const PreparedScan& scan, const Pose2& pose) const {
+  const float c = static_cast<float>(std::cos(pose.theta)), s = static_cast<float>(std::sin(pose.theta));
+  const float inv_res = static_cast<float>(field_.inv_resolution());
+  // Pose translation in field cell units, so the loop is 4 multiply-adds per sample.
+  const float px = static_cast<float>((pose.x - field_.origin().x()) * field_.inv_resolution());
+  const float py = static_cast<float>((pose.y - field_.origin().y()) * field_.inv_resolution());
+  const float cr = c * inv_res, sr = s * inv_res;
+  const long w = field_.width(), h = field_.height();
+  const uint8_t* cells = field_.cells();
+  const float* lut = scan.lut.data();
+  const int n = scan.size();
+  float acc = 0;
+  for (int i = 0; i < n; ++i) {
+    const float gx = px + cr * scan.x[i] - sr * scan.y[i];
+    const float gy = py + sr * scan.x[i] + cr * scan.y[i];
+    const long ix = static_cast<long>(gx), iy = static_cast<long>(gy);
+    const bool inside = gx >= 0 && gy >= 0 && ix < w && iy < h;
+    const uint8_t q = inside ? cells[iy * w + ix] : uint8_t{255};
+    acc += scan.weight[i] * lut[scan.lut_offset[i] + q];
+  }
+  return acc * scan.inv_total_weight;
+}
+
+void FieldLikelihood::score_all(const PreparedScan& scan, std::span<const Pose2> poses, std::span<double> out,
+                                const Executor& executor) const {
+  executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) out[i] = score(scan, poses[i]);
+  });
+}
+
+}  // namespace lineloc

@@ -1,0 +1,62 @@
+// The point-based likelihood field (the default sensor model, DESIGN.md §4): each building sample is scored
+// by its distance to the nearest map wall under a Gaussian whose width grows with range like stereo depth
+// error, sigma = max(min_sigma, Z^2 sigma_d / (f B)) + map_sigma, mixed with a uniform floor so that trees,
+// missing buildings and map errors of a few metres cost a bounded amount instead of vetoing a pose.
+// A scan's score for a pose is the weight-averaged log-likelihood per sample (see MclOptions::evidence for
+// how that becomes a particle weight).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/common/executor.hpp"
+#include "core/common/result.hpp"
+#include "core/geometry/types.hpp"
+#include "core/likelihood/distance_field.hpp"
+#include "core/likelihood/scan_samples.hpp"
+
+namespace lineloc {
+
+struct FieldLikelihoodOptions {
+  double sigma_disparity_px = 0.25;  // stereo matching error
+  double focal_px = 983.0;           // XB3 wide pair
+  double baseline_m = 0.24;
+  double min_sigma = 0.3;  // metres: floor of the range error
+  double map_sigma = 0.3;  // metres added for map drawing error
+  double floor = 0.05;     // uniform mixture weight: the likelihood of a sample that matches no wall
+};
+
+Status validate(const FieldLikelihoodOptions& options);
+
+// A scan prepared for repeated scoring: flat arrays and a per-sample offset into a log-likelihood table
+// indexed by quantized distance, so scoring a pose is one transform, one byte load and one float load per
+// sample.
+struct PreparedScan {
+  std::vector<float> x, y, weight;
+  std::vector<int> lut_offset;
+  std::vector<float> lut;  // bins x 256 log-likelihoods
+  double inv_total_weight = 0;
+  int size() const { return static_cast<int>(x.size()); }
+};
+
+class FieldLikelihood {
+ public:
+  FieldLikelihood(const DistanceField& field, const FieldLikelihoodOptions& options);
+
+  // min_sigma_override > 0 widens every sample's sigma to at least that (coarse search and annealing).
+  PreparedScan prepare(const ScanSamples& samples, double min_sigma_override = 0) const;
+
+  // Weight-averaged log-likelihood per sample of the scan at `pose` (<= 0; 0 = every sample on a wall).
+  double score(const PreparedScan& scan, const Pose2& pose) const;
+  void score_all(const PreparedScan& scan, std::span<const Pose2> poses, std::span<double> out,
+                 const Executor& executor) const;
+
+  const DistanceField& field() const { return field_; }
+  double sigma_for_range(double range) const;
+
+ private:
+  const DistanceField& field_;
+  FieldLikelihoodOptions options_;
+};
+
+}  // namespace lineloc

@@ -1,0 +1,43 @@
+// The per-scan preprocessing shared by the sensor models: an OmniScan reduced to weighted 2D samples in the
+// robot frame. Ground and overhead points are cut by a height band, points are merged on a 2D voxel grid
+// (many stereo points on one wall column are one piece of evidence in a 2D map), and each sample carries its
+// horizontal range so that far, noisier points get a wider error model.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/common/result.hpp"
+#include "core/scan/omni_scan.hpp"
+
+namespace lineloc {
+
+struct ScanSampleOptions {
+  double min_height = 0.5;     // metres above the base frame's ground; below is ground
+  double max_height = 40.0;    // metres; above is noise / overhangs
+  double min_range = 1.0;      // metres (horizontal); closer points are the robot itself or noise
+  double max_range = 40.0;     // metres (horizontal)
+  double voxel = 0.25;         // metres; 2D merge cell
+  double min_building = 0.05;  // samples whose mean building probability is below this are dropped
+  int max_samples = 1500;      // keep at most this many (deterministic stride over the voxel order)
+  bool use_building = true;    // false: every point counts as building (the paper's "no classifier" ablation)
+};
+
+struct ScanSample {
+  float x = 0;  // robot frame, metres
+  float y = 0;
+  float weight = 1;  // mean building probability of the voxel's points
+  float range = 0;   // horizontal distance from the robot, metres
+};
+
+struct ScanSamples {
+  std::vector<ScanSample> samples;
+  double total_weight = 0;
+  int points_in = 0;       // points in the scan
+  int points_in_band = 0;  // after the height and range cuts
+};
+
+Status validate(const ScanSampleOptions& options);
+ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& options);
+
+}  // namespace lineloc

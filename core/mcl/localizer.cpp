@@ -1,0 +1,278 @@
+#include "core/mcl/localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/mcl/sensor_model.hpp"
+
+namespace lineloc {
+
+Localizer::Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor)
+    : options_(options), rng_(seed), executor_(executor) {}
+
+Localizer::~Localizer() = default;
+
+Result<std::unique_ptr<Localizer>> Localizer::create(const LineMap& map, const LocalizerOptions& options,
+                                                     uint64_t seed, const Executor& executor) {
+  if (Status s = validate(options); !s.ok()) return s.error();
+  auto model = SensorModelImpl::create(map, options);
+  if (!model.ok()) return model.error();
+  std::unique_ptr<Localizer> loc(new Localizer(options, seed, executor));
+  loc->model_ = std::move(model.value());
+  loc->reset(std::nullopt);
+  return loc;
+}
+
+const DistanceField& Localizer::field() const { return model_->field(); }
+
+void Localizer::reset(const std::optional<InitialPose>& initial) {
+  pending_init_ = initial;
+  needs_init_ = true;
+  ever_converged_ = false;
+  w_slow_ = w_fast_ = 0;
+  particles_.clear();
+}
+
+void Localizer::predict(const Pose2& delta) {
+  if (needs_init_) return;  // the start region is searched at the first scan; motion before it is moot
+  apply_motion(particles_, delta, options_.motion, rng_);
+}
+
+void Localizer::score(const ScanSamples& samples, const ParticleSet& set, std::vector<double>& out) {
+  (void)samples;
+  out.resize(set.poses.size());
+  model_->score_all(set.poses, out, executor_);
+  if (options_.inside_penalty > 0) {
+    const double per_sample = options_.inside_penalty / options_.tempering.evidence;
+    for (size_t i = 0; i < set.poses.size(); ++i) {
+      if (model_->field().deep_inside(set.poses[i].x, set.poses[i].y)) out[i] -= per_sample;
+    }
+  }
+}
+
+namespace {
+
+std::vector<Pose2> spawn_around(const std::vector<Candidate>& candidates, int count, double step_xy,
+                                double step_theta, std::mt19937_64& rng) {
+  std::vector<Pose2> out;
+  out.reserve(count);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int i = 0; i < count; ++i) {
+    const Candidate& c = candidates[static_cast<size_t>(i) % candidates.size()];
+    out.push_back({c.pose.x + step_xy * u(rng), c.pose.y + step_xy * u(rng),
+                   wrap_angle(c.pose.theta + step_theta * u(rng))});
+  }
+  return out;
+}
+
+SearchRegion whole_map(const DistanceField& field) {
+  return SearchRegion{field.map_extent(), std::nullopt, 0};
+}
+
+}  // namespace
+
+void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& report) {
+  const bool local = pending_init_.has_value();
+  const GlobalSearchOptions& so = local ? options_.local_search : options_.global_search;
+  SearchRegion region = whole_map(model_->field());
+  if (local) {
+    const double radius =
+        std::max(options_.local_search_sigmas * pending_init_->sigma_xy, 2 * so.position_step);
+    const Vec2 c(pending_init_->x, pending_init_->y);
+    region = SearchRegion{Box2{c.array() - radius, c.array() + radius}, c, radius};
+  }
+  std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, region, so, executor_);
+  if (local && pending_init_->theta) {
+    // A known heading narrows the candidates to those within 3 sigma of it.
+    const double sigma =
+        std::max(pending_init_->sigma_theta.value_or(deg2rad(10.0)), deg2rad(so.heading_step_deg));
+    std::erase_if(candidates, [&](const Candidate& c) {
+      return std::abs(wrap_angle(c.pose.theta - *pending_init_->theta)) > 3 * sigma;
+    });
+  }
+  report.searched = static_cast<int>(candidates.size());
+  particles_.clear();
+  if (candidates.empty()) return;  // nothing to seed from (empty scan): try again at the next scan
+  for (const Pose2& p : spawn_around(candidates, options_.initial_particles, so.position_step,
+                                     deg2rad(so.heading_step_deg), rng_)) {
+    double lw = 0;
+    if (local && pending_init_->sigma_xy > 0) {
+      const double dx = p.x - pending_init_->x, dy = p.y - pending_init_->y;
+      lw = -0.5 * (dx * dx + dy * dy) / (pending_init_->sigma_xy * pending_init_->sigma_xy);
+    }
+    particles_.push_back(p, lw);
+  }
+  needs_init_ = false;
+}
+
+void Localizer::inject_from_search(const ScanSamples& samples, double share, CorrectionReport& report) {
+  std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
+                                                    options_.global_search, executor_);
+  report.searched = static_cast<int>(candidates.size());
+  if (candidates.empty()) return;
+  const int n = particles_.size();
+  const int n_inject = static_cast<int>(std::round(share * n));
+  // Keep a posterior-distributed remainder, then append the candidates, all at equal weight.
+  std::vector<double> w;
+  normalized_weights(particles_.log_weights, w);
+  const std::vector<int> keep = low_variance_indices(w, n - n_inject, rng_);
+  ParticleSet next;
+  for (int i : keep) next.push_back(particles_.poses[i]);
+  const GlobalSearchOptions& so = options_.global_search;
+  for (const Pose2& p :
+       spawn_around(candidates, n_inject, so.position_step, deg2rad(so.heading_step_deg), rng_)) {
+    next.push_back(p);
+  }
+  particles_ = std::move(next);
+  report.injected = n_inject;
+}
+
+void Localizer::resample(int count) {
+  std::vector<double> w;
+  normalized_weights(particles_.log_weights, w);
+  const std::vector<int> idx = low_variance_indices(w, count, rng_);
+  ParticleSet next;
+  next.poses.reserve(idx.size());
+  for (int i : idx) next.push_back(particles_.poses[i]);
+  particles_ = std::move(next);
+}
+
+void Localizer::move_step(const ScanSamples& samples, std::vector<double>& ll, double beta) {
+  // Metropolis random walk on the tempered likelihood; proposal width follows the cloud's spread.
+  const TemperingOptions& t = options_.tempering;
+  double mx = 0, my = 0, cs = 0, sn = 0;
+  const int n = particles_.size();
+  for (const Pose2& p : particles_.poses) {
+    mx += p.x;
+    my += p.y;
+    cs += std::cos(p.theta);
+    sn += std::sin(p.theta);
+  }
+  mx /= n;
+  my /= n;
+  double vxy = 0;
+  for (const Pose2& p : particles_.poses) vxy += (p.x - mx) * (p.x - mx) + (p.y - my) * (p.y - my);
+  const double std_xy = std::sqrt(vxy / (2.0 * n));
+  const double r = std::hypot(cs, sn) / n;  // mean resultant length
+  const double std_theta = std::sqrt(std::max(0.0, -2.0 * std::log(std::max(r, 1e-9))));
+  const double sxy = std::clamp(0.5 * std_xy, t.move_min_xy, t.move_max_xy);
+  const double st = std::clamp(0.5 * std_theta, deg2rad(t.move_min_theta_deg), deg2rad(t.move_max_theta_deg));
+  ParticleSet proposal;
+  proposal.poses.resize(n);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    const Pose2& p = particles_.poses[i];
+    proposal.poses[i] = {p.x + sxy * g(rng_), p.y + sxy * g(rng_), wrap_angle(p.theta + st * g(rng_))};
+  }
+  std::vector<double> ll_new;
+  score(samples, proposal, ll_new);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double k = beta * t.evidence;
+  for (int i = 0; i < n; ++i) {
+    if (std::log(u(rng_)) < k * (ll_new[i] - ll[i])) {
+      particles_.poses[i] = proposal.poses[i];
+      ll[i] = ll_new[i];
+    }
+  }
+}
+
+int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& ll) {
+  const TemperingOptions& t = options_.tempering;
+  double remaining = 1.0;
+  int stages = 0;
+  std::vector<double> w, trial(particles_.log_weights.size());
+  while (remaining > 1e-9) {
+    ++stages;
+    const int n = particles_.size();
+    auto ess_after = [&](double dbeta) {
+      for (int i = 0; i < n; ++i) trial[i] = particles_.log_weights[i] + dbeta * t.evidence * ll[i];
+      normalized_weights(trial, w);
+      return effective_sample_size(w);
+    };
+    double dbeta = remaining;
+    if (stages < t.max_stages && ess_after(remaining) < t.stage_ess * n) {
+      double lo = 0, hi = remaining;  // bisection for the largest step that keeps ESS at the target
+      for (int it = 0; it < 30; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (ess_after(mid) >= t.stage_ess * n ? lo : hi) = mid;
+      }
+      dbeta = std::max(lo, 1e-4);
+    }
+    for (int i = 0; i < n; ++i) particles_.log_weights[i] += dbeta * t.evidence * ll[i];
+    remaining -= dbeta;
+    if (remaining <= 1e-9) break;
+    // Resample, then move: the survivors explore their neighbourhood under the tempered likelihood.
+    std::vector<double> wn;
+    normalized_weights(particles_.log_weights, wn);
+    const std::vector<int> idx = low_variance_indices(wn, n, rng_);
+    ParticleSet next;
+    std::vector<double> ll_next;
+    for (int i : idx) {
+      next.push_back(particles_.poses[i]);
+      ll_next.push_back(ll[i]);
+    }
+    particles_ = std::move(next);
+    ll = std::move(ll_next);
+    trial.resize(particles_.log_weights.size());
+    move_step(samples, ll, 1.0 - remaining);
+  }
+  return stages;
+}
+
+CorrectionReport Localizer::correct(const OmniScan& scan) {
+  CorrectionReport report;
+  const ScanSamples samples = make_scan_samples(scan, options_.samples);
+  report.samples = static_cast<int>(samples.samples.size());
+  if (samples.samples.empty()) {
+    report.estimate = estimate();
+    return report;
+  }
+  model_->prepare(scan, samples);
+  if (needs_init_) {
+    seed_from_search(samples, report);
+    if (needs_init_) {
+      report.estimate = estimate();
+      return report;
+    }
+  }
+  std::vector<double> ll;
+  score(samples, particles_, ll);
+  {
+    std::vector<double> w;
+    normalized_weights(particles_.log_weights, w);
+    double fit = 0;
+    for (size_t i = 0; i < w.size(); ++i) fit += w[i] * ll[i];
+    report.fit = fit;
+  }
+  const RecoveryOptions& rec = options_.recovery;
+  if (rec.enabled && ever_converged_) {
+    const double w_avg = std::exp(report.fit);
+    w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + rec.alpha_slow * (w_avg - w_slow_);
+    w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
+    report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+    if (report.inject_share >= rec.min_inject) {
+      inject_from_search(samples, std::min(report.inject_share, rec.max_inject), report);
+      score(samples, particles_, ll);
+      w_fast_ = w_slow_;  // one injection per drop; the averages restart from the new particle set
+    }
+  }
+  report.stages = tempered_update(samples, ll);
+  std::vector<double> w;
+  normalized_weights(particles_.log_weights, w);
+  if (effective_sample_size(w) < options_.tempering.resample_ess * particles_.size()) {
+    const std::vector<int> probe = low_variance_indices(w, particles_.size(), rng_);
+    const int bins = occupied_bins(particles_, probe, options_.kld);
+    resample(kld_particle_count(bins, options_.kld));
+  }
+  report.estimate = estimate();
+  if (report.estimate.converged) ever_converged_ = true;
+  return report;
+}
+
+Estimate Localizer::estimate() const {
+  if (particles_.size() == 0) return Estimate{};
+  return estimate_posterior(particles_, options_.estimate);
+}
+
+}  // namespace lineloc

@@ -1,0 +1,73 @@
+// Monte Carlo localization against a line map: odometry prediction, a tempered (annealed when needed)
+// correction with the configured sensor model, KLD-adaptive resampling, and augmented-MCL recovery that
+// injects global-search candidates. Seeded and deterministic for a given executor-independent input.
+//
+// Thread context: not thread-safe; one owner calls predict/correct. Data-parallel scoring goes through the
+// injected Executor.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <random>
+
+#include "core/common/executor.hpp"
+#include "core/common/result.hpp"
+#include "core/map/line_map.hpp"
+#include "core/mcl/estimate.hpp"
+#include "core/mcl/localizer_options.hpp"
+#include "core/mcl/particle_set.hpp"
+#include "core/scan/omni_scan.hpp"
+#include "core/session/session.hpp"
+
+namespace lineloc {
+
+class SensorModelImpl;
+
+struct CorrectionReport {
+  int samples = 0;          // scan samples used after preprocessing
+  int stages = 0;           // annealing stages this scan needed (1 = plain update)
+  int searched = 0;         // candidates a (global or local) search produced, 0 when none ran
+  int injected = 0;         // particles replaced by recovery
+  double fit = 0;           // weighted mean log-likelihood per sample before the update
+  double inject_share = 0;  // 1 - w_fast / w_slow
+  Estimate estimate;
+};
+
+class Localizer {
+ public:
+  static Result<std::unique_ptr<Localizer>> create(const LineMap& map, const LocalizerOptions& options,
+                                                   uint64_t seed, const Executor& executor);
+  ~Localizer();
+
+  // Starts over around a rough pose (orientation uniform when absent) or over the whole map. The particles
+  // are placed at the next scan by a search over that region (the start is a region, not a sample).
+  void reset(const std::optional<InitialPose>& initial);
+  void predict(const Pose2& odometry_delta);
+  CorrectionReport correct(const OmniScan& scan);
+
+  Estimate estimate() const;
+  const ParticleSet& particles() const { return particles_; }
+  const LocalizerOptions& options() const { return options_; }
+  const DistanceField& field() const;
+
+ private:
+  Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor);
+  void seed_from_search(const ScanSamples& samples, CorrectionReport& report);
+  void inject_from_search(const ScanSamples& samples, double share, CorrectionReport& report);
+  void score(const ScanSamples& samples, const ParticleSet& set, std::vector<double>& out);
+  int tempered_update(const ScanSamples& samples, std::vector<double>& ll);
+  void resample(int count);
+  void move_step(const ScanSamples& samples, std::vector<double>& ll, double beta);
+
+  LocalizerOptions options_;
+  std::mt19937_64 rng_;
+  const Executor& executor_;
+  std::unique_ptr<SensorModelImpl> model_;
+  ParticleSet particles_;
+  std::optional<InitialPose> pending_init_;  // region of the next search
+  bool needs_init_ = true;
+  bool ever_converged_ = false;
+  double w_slow_ = 0, w_fast_ = 0;
+};
+
+}  // namespace lineloc

@@ -1,0 +1,72 @@
+// Every option of the localizer in one struct, validated in one place (DESIGN.md §6: options structs built
+// by one function from the configuration; tests build them inline).
+#pragma once
+
+#include <string>
+
+#include "core/common/result.hpp"
+#include "core/likelihood/distance_field.hpp"
+#include "core/likelihood/field_likelihood.hpp"
+#include "core/likelihood/scan_samples.hpp"
+#include "core/mcl/estimate.hpp"
+#include "core/mcl/global_search.hpp"
+#include "core/mcl/motion_model.hpp"
+#include "core/mcl/resampling.hpp"
+
+namespace lineloc {
+
+enum class SensorModel {
+  kLikelihoodField,  // default: point-based field with range-dependent sigma (DESIGN.md §4)
+  kPaper,            // the paper's: mean smoothed local-grid value along the visible map lines
+};
+
+struct TemperingOptions {
+  // A scan's samples are not independent (one shifted building moves hundreds together), so its
+  // log-likelihood is counted as this many independent samples: the weight of a particle changes by
+  // exp(evidence * mean log-likelihood per sample). Higher is sharper and more brittle; lower is flatter.
+  double evidence = 30.0;
+  // When one scan's evidence would collapse the particles (ESS below stage_ess * N), it is applied in
+  // stages, each followed by resampling and a Metropolis move (resample-move annealing), at most max_stages.
+  double stage_ess = 0.5;
+  int max_stages = 6;
+  double move_max_xy = 1.0;  // metres: largest move proposal sigma
+  double move_min_xy = 0.05;
+  double move_max_theta_deg = 4.0;
+  double move_min_theta_deg = 0.3;
+  double resample_ess = 0.5;  // after a scan, resample when ESS < resample_ess * N
+};
+
+struct RecoveryOptions {
+  // Augmented MCL: short- and long-term averages of the scan fit; when the short one drops below the long
+  // one, a share of the particles (1 - fast/slow) is replaced by global-search candidates.
+  bool enabled = true;
+  double alpha_slow = 0.1;
+  double alpha_fast = 0.6;
+  double min_inject = 0.25;  // below this share nothing is injected (normal scan-to-scan variation)
+  double max_inject = 0.5;
+};
+
+struct LocalizerOptions {
+  SensorModel sensor_model = SensorModel::kLikelihoodField;
+  DistanceFieldOptions field;
+  FieldLikelihoodOptions likelihood;
+  ScanSampleOptions samples;
+  MotionNoise motion;
+  KldOptions kld;
+  TemperingOptions tempering;
+  RecoveryOptions recovery;
+  EstimateOptions estimate;
+  int initial_particles = 20000;
+  // Search when the start is known roughly (radius = local_search_sigmas * sigma_xy) and when it is not.
+  GlobalSearchOptions local_search{
+      .position_step = 0.5, .heading_step_deg = 2.0, .sigma = 1.0, .max_samples = 200, .top_k = 4000};
+  double local_search_sigmas = 2.5;
+  GlobalSearchOptions global_search{
+      .position_step = 2.0, .heading_step_deg = 5.0, .sigma = 2.0, .max_samples = 120, .top_k = 6000};
+  double inside_penalty = 20.0;  // log-weight cost of a particle deep inside a building
+};
+
+// Checks ranges and consistency; the error names the option's key path as in the YAML configuration.
+Status validate(const LocalizerOptions& options);
+
+}  // namespace lineloc

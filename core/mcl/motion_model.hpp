@@ -1,0 +1,27 @@
+// Odometry motion model (paper): the odometry increment, applied in each particle's own frame, plus
+// independent Gaussian noise whose sigma grows with the distance travelled (0.05 m, 0.05 m, 1.0 deg per
+// metre) and, beyond the paper, with the angle turned and a small floor.
+#pragma once
+
+#include <random>
+
+#include "core/common/result.hpp"
+#include "core/mcl/particle_set.hpp"
+
+namespace lineloc {
+
+struct MotionNoise {
+  double x_per_metre = 0.05;           // metres of sigma along the robot's x per metre travelled
+  double y_per_metre = 0.05;           // metres of sigma along y per metre travelled
+  double theta_deg_per_metre = 1.0;    // degrees of sigma per metre travelled
+  double theta_deg_per_degree = 0.05;  // degrees of sigma per degree turned
+  double min_xy = 0.02;                // metres, any motion
+  double min_theta_deg = 0.2;          // degrees, any motion
+};
+
+Status validate(const MotionNoise& noise);
+
+// Moves every particle by `delta` (the odometry increment in the robot frame) with sampled noise.
+void apply_motion(ParticleSet& particles, const Pose2& delta, const MotionNoise& noise, std::mt19937_64& rng);
+
+}  // namespace lineloc

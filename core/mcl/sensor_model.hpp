@@ -1,0 +1,36 @@
+// The sensor model behind the localizer: owns the map's precomputed fields and scores particle poses
+// against the current scan with the configured model (likelihood field by default, the paper's visible-line
+// score as the fidelity/ablation option).
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "core/common/executor.hpp"
+#include "core/likelihood/field_likelihood.hpp"
+#include "core/map/line_map.hpp"
+#include "core/mcl/localizer_options.hpp"
+#include "core/scan/omni_scan.hpp"
+
+namespace lineloc {
+
+class SensorModelImpl {
+ public:
+  static Result<std::unique_ptr<SensorModelImpl>> create(const LineMap& map, const LocalizerOptions& options);
+
+  // Prepares the current scan; score_all then scores poses against it.
+  void prepare(const OmniScan& scan, const ScanSamples& samples);
+  void score_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor) const;
+
+  const DistanceField& field() const { return *field_; }
+  const FieldLikelihood& likelihood() const { return *likelihood_; }
+
+ private:
+  SensorModelImpl() = default;
+  SensorModel model_ = SensorModel::kLikelihoodField;
+  std::unique_ptr<DistanceField> field_;
+  std::unique_ptr<FieldLikelihood> likelihood_;
+  PreparedScan prepared_;
+};
+
+}  // namespace lineloc

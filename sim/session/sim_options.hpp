@@ -1,0 +1,32 @@
+// Everything `lineloc sim` can vary, with the defaults of a realistic session (DESIGN.md §4: six views at
+// tilt 20 deg, ~20k rays per scan, stereo noise, trees, an imperfect classifier, a map a little off).
+#pragma once
+
+#include <cstdint>
+
+#include "core/common/result.hpp"
+#include "sim/map_errors/map_errors.hpp"
+#include "sim/route/route_planner.hpp"
+#include "sim/scan/classifier_model.hpp"
+#include "sim/scan/scan_simulator.hpp"
+#include "sim/session/drive_run.hpp"
+#include "sim/world/world.hpp"
+
+namespace lineloc::sim {
+
+struct SimOptions {
+  std::uint64_t seed = 1;
+  WorldOptions world;
+  RouteOptions route;
+  DriveOptions drive;
+  ScanOptions scan;
+  ClassifierOptions classifier;
+  MapErrorOptions map_errors;
+  bool global = false;           // no initial_pose in session.yaml (global localization)
+  double initial_sigma = 5.0;    // metres: the initial pose is the true start plus N(0, sigma) per axis
+  bool write_classifier = true;  // false: PLYs without the building field
+};
+
+Status check_sim_options(const SimOptions& options);
+
+}  // namespace lineloc::sim

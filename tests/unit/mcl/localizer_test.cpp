@@ -1,0 +1,87 @@
+#include "core/mcl/localizer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+#include "core/mcl/global_search.hpp"
+#include "core/mcl/localizer_options_yaml.hpp"
+#include "tests/unit/mcl/synthetic_world.hpp"
+
+namespace lineloc {
+namespace {
+
+LocalizerOptions small_options() {
+  LocalizerOptions o;
+  o.initial_particles = 3000;
+  o.kld.max_particles = 5000;
+  return o;
+}
+
+TEST(GlobalSearch, FindsTheTruePoseAmongTopCandidates) {
+  const LineMap map = testing::synthetic_city();
+  auto field = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(field.ok());
+  FieldLikelihood lik(*field, FieldLikelihoodOptions{});
+  const Pose2 truth{70.5, 95.5, -1.0};
+  const ScanSamples samples = make_scan_samples(testing::ideal_scan(map, truth), ScanSampleOptions{});
+  const auto c = global_search(lik, samples, SearchRegion{field->map_extent(), std::nullopt, 0},
+                               GlobalSearchOptions{}, serial_executor());
+  ASSERT_FALSE(c.empty());
+  EXPECT_LT((c[0].pose.translation() - truth.translation()).norm(), 1.5);
+  EXPECT_LT(std::abs(wrap_angle(c[0].pose.theta - truth.theta)), deg2rad(4.0));
+}
+
+TEST(Localizer, ConvergesFromRoughStartAndTracksMotion) {
+  const LineMap map = testing::synthetic_city();
+  auto loc = Localizer::create(map, small_options(), 42, serial_executor());
+  ASSERT_TRUE(loc.ok()) << loc.error().message;
+  Pose2 truth{70.5, 70.5, 0.3};
+  (*loc)->reset(InitialPose{73.0, 68.0, 5.0, std::nullopt, std::nullopt});
+  CorrectionReport r = (*loc)->correct(testing::ideal_scan(map, truth));
+  EXPECT_GT(r.searched, 0);
+  for (int k = 0; k < 3; ++k) {
+    const Pose2 step{3.0, 0.0, 0.05};
+    truth = truth.compose(step);
+    (*loc)->predict(step);
+    r = (*loc)->correct(testing::ideal_scan(map, truth));
+  }
+  EXPECT_TRUE(r.estimate.converged);
+  EXPECT_LT((r.estimate.pose.translation() - truth.translation()).norm(), 0.3);
+  EXPECT_LT(std::abs(wrap_angle(r.estimate.pose.theta - truth.theta)), deg2rad(1.0));
+}
+
+TEST(Localizer, SameSeedSameResult) {
+  const LineMap map = testing::synthetic_city();
+  const Pose2 truth{70.5, 45.5, 2.0};
+  Pose2 results[2];
+  for (Pose2& out : results) {
+    auto loc = Localizer::create(map, small_options(), 9, serial_executor());
+    ASSERT_TRUE(loc.ok());
+    (*loc)->reset(std::nullopt);
+    out = (*loc)->correct(testing::ideal_scan(map, truth)).estimate.pose;
+  }
+  EXPECT_EQ(results[0].x, results[1].x);
+  EXPECT_EQ(results[0].theta, results[1].theta);
+}
+
+TEST(LocalizerOptionsYaml, ReadsKnownKeysAndRejectsUnknownOnes) {
+  auto ok =
+      localizer_options_from_yaml(YAML::Load("tempering: {evidence: 12}\nsensor_model: paper\n"), "c.yaml");
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_EQ(ok->tempering.evidence, 12);
+  EXPECT_EQ(ok->sensor_model, SensorModel::kPaper);
+  auto bad = localizer_options_from_yaml(YAML::Load("tempering:\n  evidense: 12\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("c.yaml:2: localization.tempering.evidense: unknown key"),
+            std::string::npos)
+      << bad.error().message;
+  auto wrong = localizer_options_from_yaml(YAML::Load("initial_particles: many\n"), "c.yaml");
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.error().message.find("initial_particles"), std::string::npos);
+  auto invalid = localizer_options_from_yaml(YAML::Load("likelihood: {floor: 2}\n"), "c.yaml");
+  ASSERT_FALSE(invalid.ok());
+  EXPECT_NE(invalid.error().message.find("floor"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lineloc

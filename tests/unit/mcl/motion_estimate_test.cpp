@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include "core/mcl/estimate.hpp"
+#include "core/mcl/motion_model.hpp"
+
+namespace lineloc {
+namespace {
+
+TEST(MotionModel, AppliesIncrementInParticleFrameWithScaledNoise) {
+  ParticleSet ps;
+  for (int i = 0; i < 4000; ++i) ps.push_back({10.0, 0.0, M_PI / 2});
+  std::mt19937_64 rng(1);
+  apply_motion(ps, {2.0, 0.0, 0.0}, MotionNoise{}, rng);  // 2 m forward while facing north
+  double mx = 0, my = 0, vy = 0;
+  for (const Pose2& p : ps.poses) {
+    mx += p.x;
+    my += p.y;
+  }
+  mx /= ps.size();
+  my /= ps.size();
+  for (const Pose2& p : ps.poses) vy += (p.y - my) * (p.y - my);
+  EXPECT_NEAR(mx, 10.0, 0.01);
+  EXPECT_NEAR(my, 2.0, 0.01);
+  // Along-track sigma = min_xy + 0.05 m/m * 2 m = 0.12 m.
+  EXPECT_NEAR(std::sqrt(vy / ps.size()), 0.12, 0.01);
+}
+
+TEST(Estimate, CircularMeanAcrossThePiCut) {
+  ParticleSet ps;
+  ps.push_back({0, 0, M_PI - 0.05});
+  ps.push_back({0, 0, -M_PI + 0.05});
+  const Estimate e = estimate_posterior(ps, EstimateOptions{});
+  EXPECT_NEAR(std::abs(e.pose.theta), M_PI, 1e-9);
+  EXPECT_NEAR(e.covariance(2, 2), 0.05 * 0.05, 1e-6);
+}
+
+TEST(Estimate, DominantModeAndHypotheses) {
+  ParticleSet ps;
+  for (int i = 0; i < 300; ++i) ps.push_back({0.01 * (i % 10), 0.01 * (i / 30), 0.0}, 0.0);
+  for (int i = 0; i < 100; ++i) ps.push_back({50.0 + 0.01 * (i % 10), 0.0, 1.0}, 0.0);
+  const Estimate e = estimate_posterior(ps, EstimateOptions{});
+  ASSERT_EQ(e.hypotheses.size(), 2u);
+  EXPECT_NEAR(e.hypotheses[0].weight, 0.75, 1e-9);
+  EXPECT_NEAR(e.hypotheses[1].weight, 0.25, 1e-9);
+  EXPECT_NEAR(e.pose.x, 0.045, 1e-6);
+  EXPECT_FALSE(e.converged);  // 0.75 < converged_weight 0.8
+  ps.log_weights.assign(ps.size(), 0.0);
+  for (int i = 300; i < 400; ++i) ps.log_weights[i] = -10.0;
+  EXPECT_TRUE(estimate_posterior(ps, EstimateOptions{}).converged);
+}
+
+}  // namespace
+}  // namespace lineloc

@@ -1,0 +1,136 @@
+// lineloc replay SESSION --out EST.tum: localize a recorded or simulated session offline.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "core/eval/trajectory_eval.hpp"
+#include "core/map/map_yaml.hpp"
+#include "tools/commands.hpp"
+#include "tools/localizer_setup.hpp"
+#include "tools/progress_bar.hpp"
+#include "tools/render/scan_figure.hpp"
+#include "tools/replay_runner.hpp"
+
+namespace lineloc::tools {
+
+namespace {
+
+struct ReplayArgs {
+  std::string session;
+  std::string out;
+  std::string render_dir;
+  bool verbose = false;
+  LocalizerFlags flags;
+};
+
+int run(const ReplayArgs& args) {
+  auto session = load_session(args.session);
+  if (!session.ok()) {
+    std::cerr << "lineloc: " << session.error().message << "\n";
+    return 2;
+  }
+  MapLoadReport drops;
+  auto map = load_map(session->map_path, &drops);
+  if (!map.ok()) {
+    std::cerr << "lineloc: " << map.error().message << "\n";
+    return 2;
+  }
+  if (drops.anything_dropped())
+    std::cerr << "lineloc: warning: " << session->map_path.string() << ": " << describe_drops(drops) << "\n";
+  auto options = localizer_options(args.flags);
+  if (!options.ok()) {
+    std::cerr << "lineloc: " << options.error().message << "\n";
+    return 2;
+  }
+  auto localizer = Localizer::create(*map, *options, args.flags.seed, tools_executor());
+  if (!localizer.ok()) {
+    std::cerr << "lineloc: " << localizer.error().message << "\n";
+    return 2;
+  }
+  if (!args.render_dir.empty()) std::filesystem::create_directories(args.render_dir);
+  ProgressBar bar("replay");
+  std::string render_error;
+  const auto start = std::chrono::steady_clock::now();
+  auto result = replay_session(*session, **localizer, [&](const ScanStep& step) {
+    bar.update(step.index + 1, step.count,
+               std::to_string(step.report->estimate.particles) + " particles" +
+                   (step.report->estimate.converged ? ", converged" : ""));
+    if (args.verbose) {
+      const CorrectionReport& r = *step.report;
+      std::string err;
+      if (session->groundtruth && r.estimate.particles > 0) {
+        if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) {
+          char b[64];
+          std::snprintf(b, sizeof(b), " error %.2f m %.1f deg",
+                        (r.estimate.pose.translation() - gt->translation()).norm(),
+                        rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
+          err = b;
+        }
+      }
+      std::fprintf(stderr,
+                   "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f particles %d "
+                   "modes %zu %s%s\n",
+                   step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share,
+                   r.estimate.particles, r.estimate.hypotheses.size(),
+                   r.estimate.converged ? "converged" : "searching", err.c_str());
+    }
+    if (args.render_dir.empty() || !render_error.empty()) return;
+    ScanFigureInput fig;
+    fig.map = &map.value();
+    fig.localizer = step.localizer;
+    fig.scan = step.scan;
+    fig.report = step.report;
+    fig.index = step.index;
+    if (session->groundtruth) {
+      if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) fig.groundtruth = *gt;
+    }
+    char name[32];
+    std::snprintf(name, sizeof(name), "scan_%04d.png", step.index);
+    if (Status s = render_scan_figure(std::filesystem::path(args.render_dir) / name, fig); !s.ok()) {
+      render_error = s.error().message;
+    }
+  });
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!result.ok()) {
+    std::cerr << "lineloc: " << result.error().message << "\n";
+    return 2;
+  }
+  if (!render_error.empty()) std::cerr << "lineloc: warning: --render stopped: " << render_error << "\n";
+  if (Status s = write_tum(args.out, result->estimates); !s.ok()) {
+    std::cerr << "lineloc: " << s.error().message << "\n";
+    return 1;
+  }
+  std::printf("replayed %zu scans in %.2f s (%.0f ms per scan); wrote %zu estimates to %s\n",
+              session->scans.size(), seconds, 1000.0 * seconds / std::max<size_t>(1, session->scans.size()),
+              result->estimates.size(), args.out.c_str());
+  if (session->groundtruth && !result->estimates.empty()) {
+    if (auto ev = evaluate_trajectory(*session->groundtruth, result->estimates); ev.ok()) {
+      std::printf(
+          "against groundtruth.tum: ATE RMSE %.3f m, yaw RMSE %.2f deg, converged at scan %d; after "
+          "convergence ATE RMSE %.3f m, yaw RMSE %.2f deg\n",
+          ev->all.ate_rmse_m, ev->all.yaw_rmse_deg, ev->converged_at_strict, ev->after_strict.ate_rmse_m,
+          ev->after_strict.yaw_rmse_deg);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_replay_command(CLI::App& app, CommandContext& ctx) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Localize a session (DESIGN.md §5) offline; writes one TUM pose per scan: the estimate after "
+      "that scan's correction");
+  cmd->add_option("session", args->session, "session folder (holds session.yaml)")->required();
+  cmd->add_option("--out", args->out, "estimated trajectory, TUM format")->required();
+  cmd->add_option("--render", args->render_dir, "write one PNG per scan into this folder");
+  cmd->add_flag("-v,--verbose", args->verbose,
+                "print one line per scan (filter state, error when ground truth exists)");
+  args->flags.add_to(*cmd);
+  cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
+}
+
+}  // namespace lineloc::tools
