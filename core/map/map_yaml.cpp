@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 namespace lineloc {
 namespace {
@@ -18,6 +19,20 @@ namespace {
 // Thrown inside the parser only; load/parse turn it into an Error at the API boundary.
 struct ParseFailure {
   std::string message;
+};
+
+// Where in the document a value sits: "segments", "polygons[3].points[7]". Kept as a base and an index
+// and spelled out only for an error, because building a string per coordinate dominated large loads.
+// A Place never outlives the full expression that made it, so a view of a temporary is fine.
+struct Place {
+  template <typename Text>
+  Place(const Text& b) : base(b) {}  // NOLINT: implicit on purpose, from strings and literals
+  Place(std::string_view b, std::size_t i) : base(b), index(static_cast<std::ptrdiff_t>(i)) {}
+  std::string str() const {
+    return index < 0 ? std::string(base) : std::string(base) + "[" + std::to_string(index) + "]";
+  }
+  std::string_view base;
+  std::ptrdiff_t index = -1;
 };
 
 class MapParser {
@@ -46,7 +61,8 @@ class MapParser {
   }
 
  private:
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& where, const std::string& reason) const {
+  [[noreturn]] void fail(const YAML::Node& at, const Place& place, const std::string& reason) const {
+    const std::string where = place.str();
     const YAML::Mark mark = at.Mark();
     std::string msg = source_;
     if (!mark.is_null()) msg += ":" + std::to_string(mark.line + 1);
@@ -75,7 +91,7 @@ class MapParser {
     return "nothing";
   }
 
-  double number(const YAML::Node& node, const std::string& where) const {
+  double number(const YAML::Node& node, const Place& where) const {
     if (!node.IsScalar()) fail(node, where, "expected a number, got " + describe(node));
     double v = 0;
     try {
@@ -87,7 +103,7 @@ class MapParser {
     return v;
   }
 
-  void check_sequence(const YAML::Node& node, const std::string& where, std::size_t arity,
+  void check_sequence(const YAML::Node& node, const Place& where, std::size_t arity,
                       const char* shape) const {
     if (!node.IsSequence() || (arity > 0 && node.size() != arity)) {
       std::string got = node.IsSequence() ? std::to_string(node.size()) + " values" : describe(node);
@@ -108,10 +124,11 @@ class MapParser {
   }
 
   void parse_segments(const YAML::Node& node, std::vector<Segment>& out) {
+    static const std::string kSegments = "segments";
     if (node.IsNull()) return;
     check_sequence(node, "segments", 0, "a sequence of [x1, y1, x2, y2]");
     for (std::size_t i = 0; i < node.size(); ++i) {
-      const std::string where = "segments[" + std::to_string(i) + "]";
+      const Place where{kSegments, i};
       const YAML::Node s = node[i];
       check_sequence(s, where, 4, "[x1, y1, x2, y2]");
       const Segment seg{{number(s[0], where), number(s[1], where)},
@@ -163,7 +180,7 @@ class MapParser {
     std::vector<Vec2> ring;
     ring.reserve(node.size());
     for (std::size_t j = 0; j < node.size(); ++j) {
-      const std::string here = where + "[" + std::to_string(j) + "]";
+      const Place here{where, j};
       check_sequence(node[j], here, 2, "[x, y]");
       const Vec2 p(number(node[j][0], here), number(node[j][1], here));
       if (!ring.empty() && (p - ring.back()).norm() < kMapDegenerateLength) {

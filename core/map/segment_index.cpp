@@ -77,12 +77,13 @@ Result<SegmentIndex> SegmentIndex::build(std::vector<Segment> segments, const Se
     return Error{"segment index: " + std::to_string(segments.size()) + " segments (at most 2^32 - 2)"};
   SegmentIndex index;
   Box2 extent;
-  index.boxes_.reserve(segments.size());
+  std::vector<Box2> boxes;
+  boxes.reserve(segments.size());
   for (std::size_t i = 0; i < segments.size(); ++i) {
     if (!finite(segments[i].a) || !finite(segments[i].b))
       return Error{"segment index: segment " + std::to_string(i) + " has a non-finite coordinate"};
-    index.boxes_.push_back(box_of(segments[i]));
-    extent.extend(index.boxes_.back());
+    boxes.push_back(box_of(segments[i]));
+    extent.extend(boxes.back());
   }
   index.segments_ = std::move(segments);
   index.crossing_start_.assign(index.segments_.size() + 1, 0);
@@ -107,7 +108,7 @@ Result<SegmentIndex> SegmentIndex::build(std::vector<Segment> segments, const Se
   // Counting pass, then fill: compressed rows, one per cell.
   const std::size_t cells = static_cast<std::size_t>(index.nx_) * static_cast<std::size_t>(index.ny_);
   std::vector<std::size_t> count(cells + 1, 0);
-  for (const Box2& b : index.boxes_) {
+  for (const Box2& b : boxes) {
     const CellRange r = index.cells_of(b);
     for (int cy = r.y0; cy <= r.y1; ++cy)
       for (int cx = r.x0; cx <= r.x1; ++cx) ++count[static_cast<std::size_t>(cy) * index.nx_ + cx + 1];
@@ -117,12 +118,12 @@ Result<SegmentIndex> SegmentIndex::build(std::vector<Segment> segments, const Se
     return Error{"segment index: " + std::to_string(count[cells]) +
                  " cell entries (too many for this cell size; choose a larger cell_size)"};
   index.cell_start_.assign(count.begin(), count.end());
-  index.cell_ids_.resize(count[cells]);
+  index.cells_.resize(count[cells]);
   for (std::uint32_t id = 0; id < index.segments_.size(); ++id) {
-    const CellRange r = index.cells_of(index.boxes_[id]);
+    const CellRange r = index.cells_of(boxes[id]);
     for (int cy = r.y0; cy <= r.y1; ++cy)
       for (int cx = r.x0; cx <= r.x1; ++cx)
-        index.cell_ids_[count[static_cast<std::size_t>(cy) * index.nx_ + cx]++] = id;
+        index.cells_[count[static_cast<std::size_t>(cy) * index.nx_ + cx]++] = {index.segments_[id], id, r.x0, r.y0, 0};
   }
   index.find_crossings();
   return index;
@@ -148,19 +149,23 @@ template <typename F>
 void SegmentIndex::for_each_candidate(const Box2& box, F&& f) const {
   if (segments_.empty() || box.empty()) return;
   const CellRange r = cells_of(box);
+  // Each row of the range is one contiguous run of entries, but the rows lie far apart: on a large map
+  // a query at a new place would wait for each row's memory in turn. Ask for all of them first.
+  for (int cy = r.y0; cy <= r.y1; ++cy) __builtin_prefetch(&cell_start_[static_cast<std::size_t>(cy) * nx_ + r.x0]);
+  for (int cy = r.y0; cy <= r.y1; ++cy) {
+    const std::size_t row = static_cast<std::size_t>(cy) * nx_;
+    const CellEntry* first = cells_.data() + cell_start_[row + r.x0];
+    const CellEntry* last = cells_.data() + cell_start_[row + r.x1 + 1];
+    for (const char* c = reinterpret_cast<const char*>(first); c < reinterpret_cast<const char*>(last); c += 64)
+      __builtin_prefetch(c);
+  }
   for (int cy = r.y0; cy <= r.y1; ++cy) {
     for (int cx = r.x0; cx <= r.x1; ++cx) {
       const std::size_t cell = static_cast<std::size_t>(cy) * nx_ + cx;
       for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-        const std::uint32_t id = cell_ids_[k];
-        const Box2& sb = boxes_[id];
-        if (!boxes_overlap(sb, box)) continue;
-        // Report once: only in the cell holding the overlap's lower-left corner. cell_x/cell_y are
-        // monotone, so that cell lies in both the segment's and the query's cell ranges.
-        if (cell_x(std::max(sb.min.x(), box.min.x())) != cx ||
-            cell_y(std::max(sb.min.y(), box.min.y())) != cy)
-          continue;
-        f(id);
+        const CellEntry& e = cells_[k];
+        // Report once: only in the lowest cell of the overlap of the segment's and the query's ranges.
+        if (std::max(e.first_x, r.x0) == cx && std::max(e.first_y, r.y0) == cy) f(e);
       }
     }
   }
@@ -168,15 +173,15 @@ void SegmentIndex::for_each_candidate(const Box2& box, F&& f) const {
 
 void SegmentIndex::ids_in_box(const Box2& box, std::vector<std::uint32_t>& out) const {
   out.clear();
-  for_each_candidate(box, [&](std::uint32_t id) {
-    if (segment_meets_box(segments_[id], box)) out.push_back(id);
+  for_each_candidate(box, [&](const CellEntry& e) {
+    if (boxes_overlap(box_of(e.segment), box) && segment_meets_box(e.segment, box)) out.push_back(e.id);
   });
 }
 
 void SegmentIndex::segments_in_box(const Box2& box, std::vector<IndexedSegment>& out) const {
   out.clear();
-  for_each_candidate(box, [&](std::uint32_t id) {
-    if (segment_meets_box(segments_[id], box)) out.push_back({id, segments_[id]});
+  for_each_candidate(box, [&](const CellEntry& e) {
+    if (boxes_overlap(box_of(e.segment), box) && segment_meets_box(e.segment, box)) out.push_back({e.id, e.segment, e.crossed != 0});
   });
 }
 
@@ -184,8 +189,8 @@ void SegmentIndex::ids_near(const Vec2& p, double radius, std::vector<std::uint3
   out.clear();
   if (!(radius >= 0)) return;
   const double r2 = radius * radius;
-  for_each_candidate(square_around(p, radius), [&](std::uint32_t id) {
-    if (squared_distance(segments_[id], p) <= r2) out.push_back(id);
+  for_each_candidate(square_around(p, radius), [&](const CellEntry& e) {
+    if (squared_distance(e.segment, p) <= r2) out.push_back(e.id);
   });
 }
 
@@ -193,8 +198,8 @@ void SegmentIndex::segments_near(const Vec2& p, double radius, std::vector<Index
   out.clear();
   if (!(radius >= 0)) return;
   const double r2 = radius * radius;
-  for_each_candidate(square_around(p, radius), [&](std::uint32_t id) {
-    if (squared_distance(segments_[id], p) <= r2) out.push_back({id, segments_[id]});
+  for_each_candidate(square_around(p, radius), [&](const CellEntry& e) {
+    if (squared_distance(e.segment, p) <= r2) out.push_back({e.id, e.segment, e.crossed != 0});
   });
 }
 
@@ -244,8 +249,8 @@ std::optional<RayHit> SegmentIndex::first_hit(const Vec2& origin, const Vec2& di
   for (;;) {
     const std::size_t cell = static_cast<std::size_t>(c[1]) * nx_ + c[0];
     for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-      const std::uint32_t id = cell_ids_[k];
-      const double t = ray_distance(origin, d, max_range, segments_[id]);
+      const std::uint32_t id = cells_[k].id;
+      const double t = ray_distance(origin, d, max_range, cells_[k].segment);
       if (t < best || (t == best && id < best_id)) {
         best = t;
         best_id = id;
@@ -280,13 +285,12 @@ void SegmentIndex::find_crossings() {
     const int cx = static_cast<int>(cell % nx_), cy = static_cast<int>(cell / nx_);
     for (std::uint32_t i = cell_start_[cell]; i < cell_start_[cell + 1]; ++i) {
       for (std::uint32_t j = i + 1; j < cell_start_[cell + 1]; ++j) {
-        const std::uint32_t u = cell_ids_[i], w = cell_ids_[j];
-        const Box2 &bu = boxes_[u], &bw = boxes_[w];
-        if (!boxes_overlap(bu, bw)) continue;
-        // Each pair once: in the cell of the lower-left corner of the two boxes' overlap.
-        if (cell_x(std::max(bu.min.x(), bw.min.x())) != cx || cell_y(std::max(bu.min.y(), bw.min.y())) != cy)
-          continue;
-        const Segment &su = segments_[u], &sw = segments_[w];
+        const CellEntry &eu = cells_[i], &ew = cells_[j];
+        // Each pair once: in the lowest cell both are registered in.
+        if (std::max(eu.first_x, ew.first_x) != cx || std::max(eu.first_y, ew.first_y) != cy) continue;
+        const Segment &su = eu.segment, &sw = ew.segment;
+        if (!boxes_overlap(box_of(su), box_of(sw))) continue;
+        const std::uint32_t u = eu.id, w = ew.id;
         if (!properly_cross(su, sw)) continue;
         const double tu = crossing_param(su, sw);
         pairs.push_back({u, w, tu, crossing_param(sw, su), su.a + tu * (su.b - su.a), false});
@@ -299,8 +303,8 @@ void SegmentIndex::find_crossings() {
     Box2 near;
     near.extend(p);
     near = near.inflated(r);
-    for_each_candidate(near, [&](std::uint32_t id) {
-      for (const Vec2& e : {segments_[id].a, segments_[id].b})
+    for_each_candidate(near, [&](const CellEntry& entry) {
+      for (const Vec2& e : {entry.segment.a, entry.segment.b})
         if (!pair.exact && side_of_line(segments_[pair.u], e) == 0 &&
             side_of_line(segments_[pair.w], e) == 0) {
           pair.point = e;
@@ -349,12 +353,12 @@ void SegmentIndex::find_crossings() {
   crossings_.clear();
   crossings_.reserve(records.size());
   for (const Record& r : records) crossings_.push_back({r.t, r.other, pairs[root(r.pair)].point});
+  for (CellEntry& e : cells_) e.crossed = crossing_start_[e.id + 1] > crossing_start_[e.id] ? 1 : 0;
 }
 
 std::size_t SegmentIndex::memory_bytes() const {
-  return segments_.capacity() * sizeof(Segment) + boxes_.capacity() * sizeof(Box2) +
-         (cell_start_.capacity() + cell_ids_.capacity() + crossing_start_.capacity()) *
-             sizeof(std::uint32_t) +
+  return segments_.capacity() * sizeof(Segment) + cells_.capacity() * sizeof(CellEntry) +
+         (cell_start_.capacity() + crossing_start_.capacity()) * sizeof(std::uint32_t) +
          crossings_.capacity() * sizeof(WallCrossing);
 }
 

@@ -3,9 +3,9 @@
 // Why a grid and not an R-tree: the queries that matter (visibility discs of ~40 m, short rays, small
 // boxes) cover a handful of cells, and a grid answers them with no tree descent and no allocation. A
 // segment is registered in every cell its bounding box touches; a box query visits only the cells the
-// box covers and reports each segment once (in the cell holding the lower-left corner of the overlap of
-// the two bounding boxes), so a query costs its cells plus its candidates, not the map. The cell size is
-// an option; it grows when the map's extent would need more than `max_cells` cells.
+// box covers and reports each segment once (in the lowest cell of the overlap of the segment's cell range
+// and the query's), so a query costs its cells plus its candidates, not the map. The cell size is an
+// option; it grows when the map's extent would need more than `max_cells` cells.
 //
 // The index also records, once at build time, where walls properly cross one another, because exact
 // visibility must split walls there. Each crossing point is computed once and shared by every wall
@@ -33,6 +33,7 @@ struct SegmentIndexOptions {
 struct IndexedSegment {
   std::uint32_t id;  // position in the vector the index was built from
   Segment segment;
+  bool crossed;      // it properly crosses another segment: crossings(id) is not empty
 };
 
 struct RayHit {
@@ -105,22 +106,30 @@ class SegmentIndex {
   struct CellRange {
     int x0, y0, x1, y1;  // inclusive
   };
+  // A segment's registration in one cell. The geometry is inline so that a query reads its cells
+  // sequentially instead of chasing ids across the whole map.
+  struct CellEntry {
+    Segment segment;
+    std::uint32_t id;
+    std::int32_t first_x, first_y;  // lowest cell of the segment's range: de-duplication without floats
+    std::uint32_t crossed;          // 1 when crossings(id) is not empty (fills the padding)
+  };
   int cell_x(double x) const;
   int cell_y(double y) const;
   CellRange cells_of(const Box2& box) const;
-  // Calls f(id) once for every segment whose bounding box meets `box`.
+  // Calls f(entry) once for every segment registered in the cells `box` covers (a superset of the
+  // segments meeting it; f does the exact test).
   template <typename F>
   void for_each_candidate(const Box2& box, F&& f) const;
   void find_crossings();
 
   std::vector<Segment> segments_;
-  std::vector<Box2> boxes_;  // bounding box of each segment
-  Vec2 origin_{0, 0};        // lower-left corner of cell (0, 0)
+  Vec2 origin_{0, 0};  // lower-left corner of cell (0, 0)
   double cell_size_ = 1.0;
   int nx_ = 0;
   int ny_ = 0;
-  std::vector<std::uint32_t> cell_start_;  // nx * ny + 1 offsets into cell_ids_
-  std::vector<std::uint32_t> cell_ids_;
+  std::vector<std::uint32_t> cell_start_;  // nx * ny + 1 offsets into cells_
+  std::vector<CellEntry> cells_;
   std::vector<std::uint32_t> crossing_start_{0};  // size() + 1 offsets into crossings_
   std::vector<WallCrossing> crossings_;
 };

@@ -7,11 +7,13 @@
 #include "core/common/result.hpp"
 #include "core/likelihood/distance_field.hpp"
 #include "core/likelihood/field_likelihood.hpp"
+#include "core/likelihood/paper_likelihood.hpp"
 #include "core/likelihood/scan_samples.hpp"
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/global_search.hpp"
 #include "core/mcl/motion_model.hpp"
 #include "core/mcl/resampling.hpp"
+#include "core/scan/local_grid.hpp"
 
 namespace lineloc {
 
@@ -51,6 +53,8 @@ struct LocalizerOptions {
   DistanceFieldOptions field;
   FieldLikelihoodOptions likelihood;
   ScanSampleOptions samples;
+  LocalGridOptions local_grid;  // the paper model's grid
+  PaperLikelihoodOptions paper;
   MotionNoise motion;
   KldOptions kld;
   TemperingOptions tempering;

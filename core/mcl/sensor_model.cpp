@@ -10,16 +10,29 @@ Result<std::unique_ptr<SensorModelImpl>> SensorModelImpl::create(const LineMap& 
   m->model_ = options.sensor_model;
   m->field_ = std::make_unique<DistanceField>(std::move(field.value()));
   m->likelihood_ = std::make_unique<FieldLikelihood>(*m->field_, options.likelihood);
+  if (m->model_ == SensorModel::kPaper) {
+    auto paper = PaperLikelihood::create(map.walls(), options.paper);
+    if (!paper.ok()) return paper.error();
+    m->paper_ = std::move(paper.value());
+    m->grid_options_ = options.local_grid;
+    m->grid_options_.use_building = options.samples.use_building;
+    m->grid_options_.min_height = options.samples.min_height;
+    m->grid_options_.max_height = options.samples.max_height;
+  }
   return m;
 }
 
 void SensorModelImpl::prepare(const OmniScan& scan, const ScanSamples& samples) {
-  (void)scan;
   prepared_ = likelihood_->prepare(samples);
+  if (paper_) paper_->set_grid(LocalGrid::build(scan, grid_options_));
 }
 
 void SensorModelImpl::score_all(std::span<const Pose2> poses, std::span<double> out,
-                                const Executor& executor) const {
+                                const Executor& executor) {
+  if (paper_) {
+    paper_->score_all(poses, out, executor);
+    return;
+  }
   likelihood_->score_all(prepared_, poses, out, executor);
 }
 

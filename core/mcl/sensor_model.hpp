@@ -8,6 +8,7 @@
 
 #include "core/common/executor.hpp"
 #include "core/likelihood/field_likelihood.hpp"
+#include "core/likelihood/paper_likelihood.hpp"
 #include "core/map/line_map.hpp"
 #include "core/mcl/localizer_options.hpp"
 #include "core/scan/omni_scan.hpp"
@@ -20,16 +21,20 @@ class SensorModelImpl {
 
   // Prepares the current scan; score_all then scores poses against it.
   void prepare(const OmniScan& scan, const ScanSamples& samples);
-  void score_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor) const;
+  void score_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
 
   const DistanceField& field() const { return *field_; }
   const FieldLikelihood& likelihood() const { return *likelihood_; }
+  // The paper model's state (null with the likelihood field): its local grid of the current scan.
+  const PaperLikelihood* paper() const { return paper_.get(); }
 
  private:
   SensorModelImpl() = default;
   SensorModel model_ = SensorModel::kLikelihoodField;
   std::unique_ptr<DistanceField> field_;
   std::unique_ptr<FieldLikelihood> likelihood_;
+  std::unique_ptr<PaperLikelihood> paper_;  // only with SensorModel::kPaper
+  LocalGridOptions grid_options_;
   PreparedScan prepared_;
 };
 

@@ -23,6 +23,7 @@ inline constexpr double kCutAngle = 2.0;  // pseudo_angle of the -x direction, w
 // A part of one wall, inside the range disc and between two consecutive crossings of the wall, spanning
 // the angles from its start event to its end event counter-clockwise around the viewpoint.
 struct Piece {
+  const Segment* segment;  // the whole wall (the query's copy, so the sweep reads nothing map-wide)
   std::uint32_t wall;
   int view_side;      // sign_of(side_of_line(wall, viewpoint)); never 0 (radial walls make no pieces)
   double t_lo, t_hi;  // the part's parameter range along the wall, t_lo < t_hi
@@ -40,6 +41,7 @@ struct Event {
 
 // A visible stretch [t_lo, t_hi] of a wall, before merging.
 struct Stretch {
+  const Segment* segment;
   std::uint32_t wall;
   double t_lo, t_hi;
 };

@@ -35,12 +35,11 @@ struct VisibilityWorkspace::Impl {
 
   int order(std::uint32_t x, std::uint32_t y) const {
     const Piece &p = pieces[x], &q = pieces[y];
-    return sweep::occlusion_order(p, (*walls)[p.wall], q, (*walls)[q.wall]);
+    return sweep::occlusion_order(p, *p.segment, q, *q.segment);
   }
 
-  const std::vector<Segment>* walls = nullptr;
   Vec2 viewpoint{0, 0};
-  std::vector<std::uint32_t> ids;
+  std::vector<IndexedSegment> near;  // walls within range, geometry copied out of the index
   std::vector<Bound> bounds;
   std::vector<Piece> pieces;
   std::vector<Event> events;
@@ -138,7 +137,7 @@ void add_wall_pieces(Impl& w, const Segment& s, std::uint32_t id, std::span<cons
     const Impl::Bound &start = w.bounds[k], &end = w.bounds[k + 1];
     const double t_lo = std::min(start.t, end.t), t_hi = std::max(start.t, end.t);
     if (!(t_lo < t_hi)) continue;
-    const Piece piece{id, view_side, t_lo, t_hi, start.t, end.t, start.dir, end.dir};
+    const Piece piece{&s, id, view_side, t_lo, t_hi, start.t, end.t, start.dir, end.dir};
     if (start.turn == end.turn) {
       // (A piece narrower than the angle's rounding hides nothing and shows nothing.)
       push_piece(w, piece, start.angle, end.angle);
@@ -169,12 +168,12 @@ double boundary_param(const Impl& w, const Piece& p, std::size_t gb, std::size_t
   const Event& e = w.events[gb];
   const Piece& q = w.pieces[e.piece];
   const Vec2& d = e.is_start ? q.d_start : q.d_end;
-  return clamp_param(ray_param((*w.walls)[p.wall], w.viewpoint, d), p.t_lo, p.t_hi);
+  return clamp_param(ray_param(*p.segment, w.viewpoint, d), p.t_lo, p.t_hi);
 }
 
-void add_stretch(Impl& w, std::uint32_t wall, double t_lo, double t_hi) {
+void add_stretch(Impl& w, const Piece& p, double t_lo, double t_hi) {
   if (!(t_lo < t_hi)) return;
-  if (!w.stretches.empty() && w.stretches.back().wall == wall) {
+  if (!w.stretches.empty() && w.stretches.back().wall == p.wall) {
     Stretch& last = w.stretches.back();
     if (last.t_hi == t_lo) {
       last.t_hi = t_hi;
@@ -185,7 +184,7 @@ void add_stretch(Impl& w, std::uint32_t wall, double t_lo, double t_hi) {
       return;
     }
   }
-  w.stretches.push_back({wall, t_lo, t_hi});
+  w.stretches.push_back({p.segment, p.wall, t_lo, t_hi});
 }
 
 std::size_t group_end(const std::vector<Event>& events, std::size_t i) {
@@ -222,7 +221,7 @@ void sweep_events(Impl& w) {
         if (it != w.active.begin() && w.order(front, *it) != 0) break;
         const Piece& p = w.pieces[*it];
         const double ta = boundary_param(w, p, i, j), tb = boundary_param(w, p, j, k);
-        add_stretch(w, p.wall, std::min(ta, tb), std::max(ta, tb));
+        add_stretch(w, p, std::min(ta, tb), std::max(ta, tb));
       }
     }
     i = j;
@@ -235,18 +234,18 @@ void merge_stretches(Impl& w, std::vector<VisiblePiece>& out) {
   std::sort(w.stretches.begin(), w.stretches.end(), [](const Stretch& l, const Stretch& r) {
     return l.wall != r.wall ? l.wall < r.wall : l.t_lo < r.t_lo;
   });
+  const Segment* last = nullptr;
   for (const Stretch& s : w.stretches) {
     if (!out.empty() && out.back().segment == s.wall && s.t_lo <= out.back().t1 + kTouching) {
       out.back().t1 = std::max(out.back().t1, s.t_hi);
       continue;
     }
-    out.push_back({s.wall, Vec2::Zero(), Vec2::Zero(), s.t_lo, s.t_hi});
+    if (last) out.back().b = out.back().t1 == 1 ? last->b : Vec2(last->a + out.back().t1 * (last->b - last->a));
+    const Segment& seg = *s.segment;
+    out.push_back({s.wall, s.t_lo == 0 ? seg.a : Vec2(seg.a + s.t_lo * (seg.b - seg.a)), Vec2::Zero(), s.t_lo, s.t_hi});
+    last = s.segment;
   }
-  for (VisiblePiece& p : out) {
-    const Segment& s = (*w.walls)[p.segment];
-    p.a = p.t0 == 0 ? s.a : Vec2(s.a + p.t0 * (s.b - s.a));
-    p.b = p.t1 == 1 ? s.b : Vec2(s.a + p.t1 * (s.b - s.a));
-  }
+  if (last) out.back().b = out.back().t1 == 1 ? last->b : Vec2(last->a + out.back().t1 * (last->b - last->a));
 }
 
 }  // namespace
@@ -258,13 +257,16 @@ void visible_segments(const SegmentIndex& index, const std::vector<Segment>& wal
       !std::isfinite(viewpoint.y()))
     return;
   Impl& w = workspace.impl();
-  w.walls = &walls;
   w.viewpoint = viewpoint;
   w.pieces.clear();
   w.events.clear();
   w.stretches.clear();
-  index.ids_near(viewpoint, max_range, w.ids);
-  for (const std::uint32_t id : w.ids) add_wall_pieces(w, walls[id], id, index.crossings(id), max_range);
+  index.segments_near(viewpoint, max_range, w.near);
+  for (const IndexedSegment& s : w.near) {
+    const std::span<const WallCrossing> crossings =
+        s.crossed ? index.crossings(s.id) : std::span<const WallCrossing>();
+    add_wall_pieces(w, s.segment, s.id, crossings, max_range);
+  }
   sweep_events(w);
   merge_stretches(w, out);
 }

@@ -61,7 +61,8 @@ class VisibilityWorkspace {
   std::unique_ptr<Impl> impl_;
 };
 
-// `walls` must be the vector `index` was built from. Writes the visible pieces to `out` (cleared first).
+// `walls` must be the vector `index` was built from (the sweep reads the index's own copy, laid out for
+// the query; only the sizes are compared). Writes the visible pieces to `out` (cleared first).
 // Nothing is visible when max_range is not positive, the viewpoint is not finite, or walls.size() differs
 // from index.size().
 void visible_segments(const SegmentIndex& index, const std::vector<Segment>& walls, const Vec2& viewpoint,

@@ -16,9 +16,10 @@
 //  - A query whose segment pc meets a wall (the centre would look at the other side of that wall) is
 //    not answered from the cache: it is computed exactly from p within max_range and not stored
 //    (counted as a bypass). This keeps the triangle argument above valid.
-//  Measured by tests/unit/visibility/visibility_cache_test.cpp with 0.5 m cells and a 40 m range on a
-//  synthetic city of blocks of rectangular buildings, street positions: the cache misses < 1% of the
-//  exactly visible length and adds < 10% (most of it from the range inflation).
+//  Measured by tests/unit/visibility/visibility_cache_test.cpp (0.5 m cells, 40 m range, random street
+//  positions; the test asserts the bounds): the cache misses 0.13% (synthetic city blocks) and 0.22% (the
+//  campus) of the exactly visible wall length, bound 0.5%; it adds 1.1% and 1.7%, bound 3%, of which
+//  0.11% and 0.24% lie within max_range of the query, bound 0.5%, the rest being the range inflation.
 //
 // Memory: at most max_entries cells, least recently used evicted first; each entry holds one visible set.
 // Steady state (all slots filled and grown) allocates nothing.

@@ -1,7 +1,9 @@
 #include "sim/route/route_planner.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "sim/route/path_smoothing.hpp"
 
@@ -9,6 +11,12 @@ namespace lineloc::sim {
 namespace {
 
 constexpr int kAttempts = 200;
+
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
 
 Obstacles world_obstacles(const World& world) {
   Obstacles o;
@@ -29,8 +37,9 @@ Status check_route_options(const RouteOptions& o) {
   if (!(o.min_kidnap_distance > 0 && o.max_kidnap_distance > o.min_kidnap_distance)) {
     return Error{"route: kidnap distances need 0 < min < max"};
   }
-  if (!(o.cost.min_clearance > 0 && o.endpoint_clearance >= o.cost.min_clearance)) {
-    return Error{"route: clearances need 0 < min clearance <= endpoint clearance"};
+  if (!(o.cost.min_clearance > 0 && o.endpoint_clearance >= o.cost.min_clearance &&
+        o.endpoint_reach > o.endpoint_clearance)) {
+    return Error{"route: clearances need 0 < min clearance <= endpoint clearance < endpoint reach"};
   }
   return ok_status();
 }
@@ -44,16 +53,17 @@ Result<RoutePlanner> RoutePlanner::create(const World& world, const RouteOptions
   if (regions.largest != 0) {
     for (int row = 0; row < grid.rows(); ++row) {
       for (int col = 0; col < grid.cols(); ++col) {
-        if (regions.labels(row, col) == regions.largest &&
-            grid.clearance({col, row}) >= options.endpoint_clearance) {
+        const double c = grid.clearance({col, row});
+        if (regions.labels(row, col) == regions.largest && c >= options.endpoint_clearance &&
+            c <= options.endpoint_reach) {
           endpoints.push_back({col, row});
         }
       }
     }
   }
   if (endpoints.empty()) {
-    return Error{"route: the map has no free space with " + std::to_string(options.endpoint_clearance) +
-                 " m clearance inside its extent (is it only buildings?)"};
+    return Error{"route: the map has no street with " + fixed(options.endpoint_clearance) + " to " +
+                 fixed(options.endpoint_reach) + " m clearance from the nearest wall inside its extent"};
   }
   return RoutePlanner(std::move(grid), std::move(regions), std::move(endpoints), options);
 }
@@ -85,7 +95,8 @@ std::optional<Vec2> RoutePlanner::random_endpoint_between(const Vec2& from, doub
     const Vec2 p = from + r * Vec2(std::cos(a), std::sin(a));
     const auto cell = grid_.cell_of(p);
     if (!cell || regions_.labels(cell->row, cell->col) != regions_.largest) continue;
-    if (grid_.clearance(*cell) < options_.endpoint_clearance) continue;
+    const double c = grid_.clearance(*cell);
+    if (c < options_.endpoint_clearance || c > options_.endpoint_reach) continue;
     return grid_.centre_of(*cell);
   }
   return std::nullopt;

@@ -15,7 +15,8 @@ namespace lineloc::sim {
 
 struct RouteOptions {
   double grid_resolution = 0.5;     // metres (coarser on very large maps, to bound memory)
-  double endpoint_clearance = 3.0;  // start, goals and kidnap spots are at least this far from obstacles
+  double endpoint_clearance = 3.0;  // start, goals and kidnap spots are at least this far from obstacles...
+  double endpoint_reach = 20.0;     // ...and at most this far: in the streets, not amid open fields
   double min_goal_distance = 30.0;
   double max_goal_distance = 80.0;
   double min_kidnap_distance = 40.0;

@@ -66,11 +66,6 @@ Vec2 ClearanceGrid::centre_of(const GridCell& c) const {
   return {extent_.min.x() + (c.col + 0.5) * resolution_, extent_.min.y() + (c.row + 0.5) * resolution_};
 }
 
-double ClearanceGrid::clearance(const GridCell& c) const {
-  if (!inside(c)) return 0.0;
-  return clearance_(c.row, c.col);
-}
-
 double ClearanceGrid::clearance_at(const Vec2& p) const {
   const auto c = cell_of(p);
   return c ? clearance(*c) : 0.0;

@@ -47,7 +47,7 @@ class ClearanceGrid {
   Vec2 centre_of(const GridCell& c) const;
 
   // Metres from the cell centre to the nearest obstacle cell; 0 on obstacles and outside the grid.
-  double clearance(const GridCell& c) const;
+  double clearance(const GridCell& c) const { return inside(c) ? clearance_(c.row, c.col) : 0.0; }
   double clearance_at(const Vec2& p) const;
 
   // Whether every cell along the straight line a-b has at least `min_clearance`.

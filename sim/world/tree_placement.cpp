@@ -57,15 +57,20 @@ std::vector<Tree> place_trees(const ClearanceGrid& walls_only, const TreeOptions
   if (!options.enabled || options.density <= 0) return trees;
 
   // Candidate cells in a seeded random order (dart throwing): the first accepted spot wins its
-  // neighbourhood, which gives irregular rows with gaps rather than a lattice.
+  // neighbourhood, which gives irregular rows with gaps rather than a lattice. Candidates are thinned to
+  // a 1 m lattice in the narrow street bands and 2 m on open ground (a campus has square kilometres of
+  // it), which keeps planting fast without visible regularity at spacings of 6 m and more.
   // The raster distance is accurate to about a cell and the trunk is jittered inside its cell: margin.
   const double margin = 1.5 * walls_only.resolution();
   const double min_clear = options.wall_clearance + 0.3 + margin;
+  const int street_step = std::max(1, static_cast<int>(std::lround(1.0 / walls_only.resolution())));
+  const int open_step = std::max(1, static_cast<int>(std::lround(2.0 / walls_only.resolution())));
   std::vector<GridCell> candidates;
-  for (int row = 0; row < walls_only.rows(); ++row) {
-    for (int col = 0; col < walls_only.cols(); ++col) {
+  for (int row = 0; row < walls_only.rows(); row += street_step) {
+    for (int col = 0; col < walls_only.cols(); col += street_step) {
       const double c = walls_only.clearance({col, row});
-      if (c >= min_clear && (c <= options.street_band || c >= options.open_clearance)) {
+      const bool open_lattice = row % open_step == 0 && col % open_step == 0;
+      if (c >= min_clear && (c <= options.street_band || (c >= options.open_clearance && open_lattice))) {
         candidates.push_back({col, row});
       }
     }

@@ -52,7 +52,8 @@ expect_fail 2 "missing.osm: no such file" "$out" -- map import "$work/missing.os
 expect_fail 2 "--origin '1,2,3': expected LAT,LON" "$out" -- map import "$work/not_osm.osm" --out "$out" --origin 1,2,3
 expect_fail 2 "--bbox: bbox west must be less than east" "$out" -- \
   map import "$work/not_osm.osm" --out "$out" --bbox=-12.1,-77,-12,-77.1
-expect_fail 2 "malformed.yaml:2: malformed YAML" "" -- map info "$work/malformed.yaml"
+# yaml-cpp notices the unclosed flow sequence at the end of the file, line 3.
+expect_fail 2 "malformed.yaml:3: malformed YAML: end of sequence flow not found" "" -- map info "$work/malformed.yaml"
 expect_fail 2 "version.yaml:1: lineloc_map: unsupported version 7" "" -- map info "$work/version.yaml"
 expect_fail 2 "nan.yaml:3: polygons[0].points[1]: '.nan' is not a finite number" "" -- map info "$work/nan.yaml"
 png=$work/out.png

@@ -91,8 +91,9 @@ TEST_F(OsmImportTest, BuildingsWaysAndMultipolygonWithCourtyard) {
     for (const Vec2& p : way->points) b.extend(p);
     return b;
   }();
-  EXPECT_NEAR(box.min.x(), 0.0, 1e-6);
-  EXPECT_NEAR(box.min.y(), 0.0, 1e-6);
+  // Not exactly 0: east of the origin the tangent plane lies ~2 um off the ground's parallel.
+  EXPECT_NEAR(box.min.x(), 0.0, 1e-5);
+  EXPECT_NEAR(box.min.y(), 0.0, 1e-5);
   EXPECT_NEAR(box.max.x(), 10.89, 0.02);
   EXPECT_NEAR(box.max.y(), 11.06, 0.02);
 
@@ -105,8 +106,8 @@ TEST_F(OsmImportTest, BuildingsWaysAndMultipolygonWithCourtyard) {
   EXPECT_DOUBLE_EQ(*outer->height, 12.0);
   EXPECT_DOUBLE_EQ(*inner->height, 12.0);
   const Box2 map_box = map.extent();
-  EXPECT_NEAR(map_box.min.x(), -10.89 * 1, 0.02);  // lon -77.0810
-  EXPECT_NEAR(map_box.min.y(), -11.06, 0.02);      // lat -12.0510
+  EXPECT_NEAR(map_box.min.x(), -108.88, 0.02);  // lon -77.0810
+  EXPECT_NEAR(map_box.min.y(), -110.62, 0.02);  // lat -12.0510
 }
 
 TEST_F(OsmImportTest, DefaultOriginIsTheCentreOfTheBuildings) {

@@ -85,3 +85,28 @@ TEST(LocalizerOptionsYaml, ReadsKnownKeysAndRejectsUnknownOnes) {
 
 }  // namespace
 }  // namespace lineloc
+
+namespace lineloc {
+namespace {
+
+TEST(Localizer, PaperSensorModelTracksFromAKnownStart) {
+  const LineMap map = testing::synthetic_city();
+  LocalizerOptions o = small_options();
+  o.sensor_model = SensorModel::kPaper;
+  auto loc = Localizer::create(map, o, 5, serial_executor());
+  ASSERT_TRUE(loc.ok()) << loc.error().message;
+  Pose2 truth{70.5, 70.5, 0.3};
+  (*loc)->reset(InitialPose{71.0, 70.0, 1.0, 0.35, 0.1});
+  CorrectionReport r = (*loc)->correct(testing::ideal_scan(map, truth));
+  for (int k = 0; k < 3; ++k) {
+    const Pose2 step{3.0, 0.0, 0.05};
+    truth = truth.compose(step);
+    (*loc)->predict(step);
+    r = (*loc)->correct(testing::ideal_scan(map, truth));
+  }
+  EXPECT_LT((r.estimate.pose.translation() - truth.translation()).norm(), 0.5);
+  EXPECT_LT(std::abs(wrap_angle(r.estimate.pose.theta - truth.theta)), deg2rad(2.0));
+}
+
+}  // namespace
+}  // namespace lineloc

@@ -62,21 +62,31 @@ TEST(SimOdometry, StraightDriveDriftsInHeadingByTheScaleDifference) {
   EXPECT_GT(std::abs(expected), 0.0);
 }
 
-TEST(SimOdometry, DriftOverARunIsRealisticallySmall) {
-  // Over a 40-scan run the odometry, mapped into the world at the start, ends within a few percent of
-  // the distance driven from the truth, and not on it.
+TEST(SimOdometry, HeadingDriftOverARunIsWhatTheErrorsExplain) {
+  // Over a 40-scan run the odometry's heading error is bounded by its systematic errors (scale difference
+  // per metre, scale and track width per radian turned) plus a few sigma of noise, and is not zero.
   const LineMap map = make_block_map({});
   const World world = *build_world(map, {}, 4);
   const RoutePlanner planner = *RoutePlanner::create(world, {});
-  DriveOptions opts;
+  const DriveOptions opts;
   auto run = drive_run(planner, opts, 4);
   ASSERT_TRUE(run);
+  double turned = 0;
+  for (std::size_t i = 1; i < run->groundtruth.size(); ++i) {
+    turned += std::abs(wrap_angle(run->groundtruth[i].pose.theta - run->groundtruth[i - 1].pose.theta));
+  }
+  const OdometryErrors& e = run->odometry_errors;
+  const OdometryOptions& o = opts.odometry;
+  // Measured turn per step = ((r - l) d + (r + l) b theta / 2) / b_assumed for wheel scales l, r.
+  const double rotation_gain = 0.5 * (e.left_scale + e.right_scale) * o.track_width / e.assumed_track_width;
+  const double bound = run->route_length * std::abs(e.right_scale - e.left_scale) / e.assumed_track_width +
+                       turned * std::abs(rotation_gain - 1.0) +
+                       5.0 * std::sqrt(2.0 * run->route_length) * o.noise / e.assumed_track_width;
   const Pose2 end_odom = run->start.compose(run->odometry.back().pose);
-  const Pose2& end_truth = run->groundtruth.back().pose;
-  const double error = (end_odom.translation() - end_truth.translation()).norm();
-  EXPECT_GT(error, 0.05);
-  EXPECT_LT(error, 0.15 * run->route_length);
-  EXPECT_LT(std::abs(wrap_angle(end_odom.theta - end_truth.theta)), deg2rad(1.5) * run->route_length);
+  const double heading_error = std::abs(wrap_angle(end_odom.theta - run->groundtruth.back().pose.theta));
+  EXPECT_LE(heading_error, bound);
+  EXPECT_GT(heading_error, 1e-4);
+  EXPECT_LE(bound, deg2rad(0.5) * run->route_length);  // at most half a degree per metre
 }
 
 }  // namespace

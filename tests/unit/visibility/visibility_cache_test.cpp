@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 
+#include "core/map/map_import.hpp"
 #include "core/map/map_yaml.hpp"
 
 namespace lineloc {
@@ -148,8 +149,9 @@ CacheError measure(const TestMap& map, int queries, std::uint32_t seed) {
 // The bounds stated in visibility_cache.hpp.
 void expect_within_stated_bounds(const CacheError& err) {
   ASSERT_GT(err.exact, 0);
-  EXPECT_LT(err.missed / err.exact, 0.01);
-  EXPECT_LT(err.added / err.exact, 0.10);
+  EXPECT_LT(err.missed / err.exact, 0.005);
+  EXPECT_LT(err.added / err.exact, 0.03);
+  EXPECT_LT(err.added_in_range / err.exact, 0.005);
 }
 
 TEST(VisibilityCache, ErrorOnASyntheticCityIsWithinTheStatedBound) {
@@ -157,9 +159,18 @@ TEST(VisibilityCache, ErrorOnASyntheticCityIsWithinTheStatedBound) {
 }
 
 TEST(VisibilityCache, ErrorOnTheCampusMapIsWithinTheStatedBound) {
-  const std::filesystem::path path = std::filesystem::path(LINELOC_CONFIG_DIR) / "maps" / "campus.yaml";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no campus map at " << path;
-  const Result<LineMap> loaded = load_map(path);
+  // The shipped map, or the OSM file it is imported from while it is not there yet.
+  const std::filesystem::path yaml = std::filesystem::path(LINELOC_CONFIG_DIR) / "maps" / "campus.yaml";
+  const std::filesystem::path osm = std::filesystem::path(LINELOC_SHARED_DATA) / "osm" / "unmsm_campus_lima.osm";
+  Result<LineMap> loaded = Error{"unread"};
+  if (std::filesystem::exists(yaml)) {
+    loaded = load_map(yaml);
+  } else {
+    if (!std::filesystem::exists(osm)) GTEST_SKIP() << "neither " << yaml << " nor the shared campus OSM file";
+    Result<ImportedMap> imported = import_map(osm);
+    ASSERT_TRUE(imported.ok()) << imported.error().message;
+    loaded = std::move(imported->map);
+  }
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   TestMap map;
   map.walls = loaded->walls();

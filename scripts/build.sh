@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Configures and builds lineloc into build/ (Release with debug info, warnings as errors).
+# Usage: scripts/build.sh [ninja targets...]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bash "$root/scripts/install-deps.sh"
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINELOC_WERROR=ON >/dev/null
+ninja -C "$root/build" -j"$(nproc)" "$@"
