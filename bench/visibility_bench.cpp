@@ -31,7 +31,8 @@ struct BenchMap {
 };
 
 // Even-odd test along +x through the index: an odd number of wall crossings means inside a building.
-bool inside_building(const SegmentIndex& index, const Box2& extent, const Vec2& p, std::vector<std::uint32_t>& ids) {
+bool inside_building(const SegmentIndex& index, const Box2& extent, const Vec2& p,
+                     std::vector<std::uint32_t>& ids) {
   Box2 ray;
   ray.extend(p);
   ray.extend(Vec2(extent.max.x() + 1, p.y()));
@@ -61,7 +62,8 @@ BenchMap make_bench_map(Result<LineMap> loaded) {
   m.index = std::move(index).value();
   const Box2 extent = loaded->extent();
   std::mt19937 rng(42);
-  std::uniform_real_distribution<double> ux(extent.min.x(), extent.max.x()), uy(extent.min.y(), extent.max.y());
+  std::uniform_real_distribution<double> ux(extent.min.x(), extent.max.x()),
+      uy(extent.min.y(), extent.max.y());
   std::vector<std::uint32_t> ids;
   while (static_cast<int>(m.streets.size()) < kPositions) {
     const Vec2 p(ux(rng), uy(rng));
@@ -74,11 +76,13 @@ BenchMap make_bench_map(Result<LineMap> loaded) {
 const BenchMap& campus() {
   static const BenchMap map = [] {
     const std::filesystem::path yaml = std::filesystem::path(LINELOC_CONFIG_DIR) / "maps" / "campus.yaml";
-    const std::filesystem::path osm = std::filesystem::path(LINELOC_SHARED_DATA) / "osm" / "unmsm_campus_lima.osm";
+    const std::filesystem::path osm =
+        std::filesystem::path(LINELOC_SHARED_DATA) / "osm" / "unmsm_campus_lima.osm";
     if (std::filesystem::exists(yaml)) return make_bench_map(load_map(yaml));
     if (!std::filesystem::exists(osm)) return make_bench_map(Error{"no campus map: " + yaml.string()});
     Result<ImportedMap> imported = import_map(osm);
-    return make_bench_map(imported ? Result<LineMap>(std::move(imported->map)) : Result<LineMap>(imported.error()));
+    return make_bench_map(imported ? Result<LineMap>(std::move(imported->map))
+                                   : Result<LineMap>(imported.error()));
   }();
   return map;
 }
@@ -88,7 +92,8 @@ const BenchMap& monaco() {
     const std::filesystem::path pbf = std::filesystem::path(LINELOC_SHARED_DATA) / "osm" / "monaco.osm.pbf";
     if (!std::filesystem::exists(pbf)) return make_bench_map(Error{"shared data absent: " + pbf.string()});
     Result<ImportedMap> imported = import_map(pbf);
-    return make_bench_map(imported ? Result<LineMap>(std::move(imported->map)) : Result<LineMap>(imported.error()));
+    return make_bench_map(imported ? Result<LineMap>(std::move(imported->map))
+                                   : Result<LineMap>(imported.error()));
   }();
   return map;
 }
@@ -192,7 +197,8 @@ void cached_cloud(benchmark::State& state, const BenchMap& which) {
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(cache->visible_from(cloud[i++ % cloud.size()]).data());
   const VisibilityCacheStats& s = cache->stats();
-  state.counters["hit_rate"] = static_cast<double>(s.hits) / std::max<std::uint64_t>(1, s.hits + s.misses + s.bypasses);
+  state.counters["hit_rate"] =
+      static_cast<double>(s.hits) / std::max<std::uint64_t>(1, s.hits + s.misses + s.bypasses);
 }
 
 void BM_VisibilityCampus(benchmark::State& s) { visibility_query(s, campus()); }

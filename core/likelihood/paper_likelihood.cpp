@@ -17,15 +17,15 @@ PaperLikelihood::PaperLikelihood(SegmentIndex index, const PaperLikelihoodOption
     : options_(options), index_(std::move(index)) {}
 
 Result<std::unique_ptr<PaperLikelihood>> PaperLikelihood::create(const std::vector<Segment>& walls,
-                                                                  const PaperLikelihoodOptions& options) {
+                                                                 const PaperLikelihoodOptions& options) {
   if (Status s = validate(options); !s.ok()) return s.error();
   auto index = SegmentIndex::build(walls);
   if (!index.ok()) return index.error();
   std::unique_ptr<PaperLikelihood> p(new PaperLikelihood(std::move(index.value()), options));
   // The visibility cache quantizes like we do, so one of its cells is one of ours.
-  auto cache = VisibilityCache::create(p->index_, options.max_range,
-                                       VisibilityCacheOptions{.cell_size = options.visibility_cell,
-                                                              .max_entries = options.max_cells});
+  auto cache = VisibilityCache::create(
+      p->index_, options.max_range,
+      VisibilityCacheOptions{.cell_size = options.visibility_cell, .max_entries = options.max_cells});
   if (!cache.ok()) return cache.error();
   p->visibility_ = std::make_unique<VisibilityCache>(std::move(cache.value()));
   return p;
@@ -72,12 +72,14 @@ float PaperLikelihood::mean_along(const VisibleSamples& s, const Pose2& pose) co
   return acc / static_cast<float>(n);
 }
 
-void PaperLikelihood::score_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor) {
+void PaperLikelihood::score_all(std::span<const Pose2> poses, std::span<double> out,
+                                const Executor& executor) {
   if (samples_.size() > options_.max_cells) samples_.clear();
   per_pose_.resize(poses.size());
   for (size_t i = 0; i < poses.size(); ++i) per_pose_[i] = &samples_at(poses[i].translation());
   executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) out[i] = std::log(options_.epsilon + mean_along(*per_pose_[i], poses[i]));
+    for (int i = begin; i < end; ++i)
+      out[i] = std::log(options_.epsilon + mean_along(*per_pose_[i], poses[i]));
   });
 }
 

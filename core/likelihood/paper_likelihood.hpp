@@ -21,11 +21,11 @@
 namespace lineloc {
 
 struct PaperLikelihoodOptions {
-  double max_range = 40.0;        // metres: walls farther than this are not expected to be seen
-  double sample_spacing = 0.1;    // metres between pre-sampled points (the grid's cell)
-  double visibility_cell = 0.5;   // metres: positions in one cell share one visible set
-  std::size_t max_cells = 8192;   // pre-sampled cells kept between calls (cleared past this)
-  double epsilon = 0.02;          // log-likelihood = log(epsilon + mean grid value)
+  double max_range = 40.0;       // metres: walls farther than this are not expected to be seen
+  double sample_spacing = 0.1;   // metres between pre-sampled points (the grid's cell)
+  double visibility_cell = 0.5;  // metres: positions in one cell share one visible set
+  std::size_t max_cells = 8192;  // pre-sampled cells kept between calls (cleared past this)
+  double epsilon = 0.02;         // log-likelihood = log(epsilon + mean grid value)
 };
 
 Status validate(const PaperLikelihoodOptions& options);
@@ -38,7 +38,7 @@ struct VisibleSamples {
 class PaperLikelihood {
  public:
   static Result<std::unique_ptr<PaperLikelihood>> create(const std::vector<Segment>& walls,
-                                                          const PaperLikelihoodOptions& options);
+                                                         const PaperLikelihoodOptions& options);
 
   void set_grid(LocalGrid grid) { grid_ = std::move(grid); }
   const LocalGrid& grid() const { return grid_; }

@@ -123,7 +123,8 @@ Result<SegmentIndex> SegmentIndex::build(std::vector<Segment> segments, const Se
     const CellRange r = index.cells_of(boxes[id]);
     for (int cy = r.y0; cy <= r.y1; ++cy)
       for (int cx = r.x0; cx <= r.x1; ++cx)
-        index.cells_[count[static_cast<std::size_t>(cy) * index.nx_ + cx]++] = {index.segments_[id], id, r.x0, r.y0, 0};
+        index.cells_[count[static_cast<std::size_t>(cy) * index.nx_ + cx]++] = {index.segments_[id], id, r.x0,
+                                                                                r.y0, 0};
   }
   index.find_crossings();
   return index;
@@ -151,12 +152,14 @@ void SegmentIndex::for_each_candidate(const Box2& box, F&& f) const {
   const CellRange r = cells_of(box);
   // Each row of the range is one contiguous run of entries, but the rows lie far apart: on a large map
   // a query at a new place would wait for each row's memory in turn. Ask for all of them first.
-  for (int cy = r.y0; cy <= r.y1; ++cy) __builtin_prefetch(&cell_start_[static_cast<std::size_t>(cy) * nx_ + r.x0]);
+  for (int cy = r.y0; cy <= r.y1; ++cy)
+    __builtin_prefetch(&cell_start_[static_cast<std::size_t>(cy) * nx_ + r.x0]);
   for (int cy = r.y0; cy <= r.y1; ++cy) {
     const std::size_t row = static_cast<std::size_t>(cy) * nx_;
     const CellEntry* first = cells_.data() + cell_start_[row + r.x0];
     const CellEntry* last = cells_.data() + cell_start_[row + r.x1 + 1];
-    for (const char* c = reinterpret_cast<const char*>(first); c < reinterpret_cast<const char*>(last); c += 64)
+    for (const char* c = reinterpret_cast<const char*>(first); c < reinterpret_cast<const char*>(last);
+         c += 64)
       __builtin_prefetch(c);
   }
   for (int cy = r.y0; cy <= r.y1; ++cy) {
@@ -181,7 +184,8 @@ void SegmentIndex::ids_in_box(const Box2& box, std::vector<std::uint32_t>& out) 
 void SegmentIndex::segments_in_box(const Box2& box, std::vector<IndexedSegment>& out) const {
   out.clear();
   for_each_candidate(box, [&](const CellEntry& e) {
-    if (boxes_overlap(box_of(e.segment), box) && segment_meets_box(e.segment, box)) out.push_back({e.id, e.segment, e.crossed != 0});
+    if (boxes_overlap(box_of(e.segment), box) && segment_meets_box(e.segment, box))
+      out.push_back({e.id, e.segment, e.crossed != 0});
   });
 }
 

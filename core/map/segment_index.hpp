@@ -33,7 +33,7 @@ struct SegmentIndexOptions {
 struct IndexedSegment {
   std::uint32_t id;  // position in the vector the index was built from
   Segment segment;
-  bool crossed;      // it properly crosses another segment: crossings(id) is not empty
+  bool crossed;  // it properly crosses another segment: crossings(id) is not empty
 };
 
 struct RayHit {

@@ -10,12 +10,12 @@
 namespace lineloc {
 
 struct LocalGridOptions {
-  double cell = 0.1;            // metres
-  double half_extent = 40.0;    // metres: the grid covers [-half_extent, half_extent]^2 around the robot
-  double smoothing_sigma = 0.3; // metres, Gaussian smoothing
-  double min_height = 0.5;      // metres: the height band that removes the ground
+  double cell = 0.1;             // metres
+  double half_extent = 40.0;     // metres: the grid covers [-half_extent, half_extent]^2 around the robot
+  double smoothing_sigma = 0.3;  // metres, Gaussian smoothing
+  double min_height = 0.5;       // metres: the height band that removes the ground
   double max_height = 40.0;
-  bool use_building = true;     // false: every point votes 1 (no classifier)
+  bool use_building = true;  // false: every point votes 1 (no classifier)
 };
 
 Status validate(const LocalGridOptions& options);

@@ -43,8 +43,8 @@ struct FrameEntry {
 
 struct Session {
   std::filesystem::path dir;
-  std::filesystem::path map_path;          // absolute (resolved against dir)
-  std::optional<InitialPose> initial_pose; // absent = global localization over the map's extent
+  std::filesystem::path map_path;           // absolute (resolved against dir)
+  std::optional<InitialPose> initial_pose;  // absent = global localization over the map's extent
   std::vector<StampedPose> odometry;
   std::vector<ScanEntry> scans;
   std::optional<std::vector<StampedPose>> groundtruth;

@@ -25,8 +25,8 @@ inline constexpr double kCutAngle = 2.0;  // pseudo_angle of the -x direction, w
 struct Piece {
   const Segment* segment;  // the whole wall (the query's copy, so the sweep reads nothing map-wide)
   std::uint32_t wall;
-  int view_side;      // sign_of(side_of_line(wall, viewpoint)); never 0 (radial walls make no pieces)
-  double t_lo, t_hi;  // the part's parameter range along the wall, t_lo < t_hi
+  int view_side;          // sign_of(side_of_line(wall, viewpoint)); never 0 (radial walls make no pieces)
+  double t_lo, t_hi;      // the part's parameter range along the wall, t_lo < t_hi
   double t_start, t_end;  // parameters at the start and end event
   Vec2 d_start, d_end;    // directions from the viewpoint to those points
   double mid() const { return 0.5 * (t_lo + t_hi); }

@@ -240,9 +240,11 @@ void merge_stretches(Impl& w, std::vector<VisiblePiece>& out) {
       out.back().t1 = std::max(out.back().t1, s.t_hi);
       continue;
     }
-    if (last) out.back().b = out.back().t1 == 1 ? last->b : Vec2(last->a + out.back().t1 * (last->b - last->a));
+    if (last)
+      out.back().b = out.back().t1 == 1 ? last->b : Vec2(last->a + out.back().t1 * (last->b - last->a));
     const Segment& seg = *s.segment;
-    out.push_back({s.wall, s.t_lo == 0 ? seg.a : Vec2(seg.a + s.t_lo * (seg.b - seg.a)), Vec2::Zero(), s.t_lo, s.t_hi});
+    out.push_back(
+        {s.wall, s.t_lo == 0 ? seg.a : Vec2(seg.a + s.t_lo * (seg.b - seg.a)), Vec2::Zero(), s.t_lo, s.t_hi});
     last = s.segment;
   }
   if (last) out.back().b = out.back().t1 == 1 ? last->b : Vec2(last->a + out.back().t1 * (last->b - last->a));

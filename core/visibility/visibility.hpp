@@ -42,8 +42,8 @@ inline constexpr double kRadialSine = 1e-12;
 
 inline bool is_radial(const Segment& wall, const Vec2& viewpoint) {
   const double s = side_of_line(wall, viewpoint);
-  return s * s <= kRadialSine * kRadialSine * (wall.a - viewpoint).squaredNorm() *
-                      (wall.b - viewpoint).squaredNorm();
+  return s * s <=
+         kRadialSine * kRadialSine * (wall.a - viewpoint).squaredNorm() * (wall.b - viewpoint).squaredNorm();
 }
 
 // Scratch memory reused between queries; one per thread. Move-only.

@@ -26,11 +26,13 @@ Result<VisibilityCache> VisibilityCache::create(const SegmentIndex& index, doubl
     return Error{"visibility cache: cell_size must be a positive finite number of metres, got " +
                  std::to_string(options.cell_size)};
   if (options.max_entries < 1 || options.max_entries >= (std::size_t{1} << 31))
-    return Error{"visibility cache: max_entries must be in [1, 2^31), got " + std::to_string(options.max_entries)};
+    return Error{"visibility cache: max_entries must be in [1, 2^31), got " +
+                 std::to_string(options.max_entries)};
   return VisibilityCache(index, max_range, options);
 }
 
-VisibilityCache::VisibilityCache(const SegmentIndex& index, double max_range, const VisibilityCacheOptions& options)
+VisibilityCache::VisibilityCache(const SegmentIndex& index, double max_range,
+                                 const VisibilityCacheOptions& options)
     : index_(&index),
       max_range_(max_range),
       cell_size_(options.cell_size),
@@ -81,10 +83,14 @@ void VisibilityCache::erase(std::uint64_t key) {
 
 void VisibilityCache::unlink(std::uint32_t slot) {
   Slot& s = slots_[slot];
-  if (s.prev != kNone) slots_[s.prev].next = s.next;
-  else head_ = s.next;
-  if (s.next != kNone) slots_[s.next].prev = s.prev;
-  else tail_ = s.prev;
+  if (s.prev != kNone)
+    slots_[s.prev].next = s.next;
+  else
+    head_ = s.next;
+  if (s.next != kNone)
+    slots_[s.next].prev = s.prev;
+  else
+    tail_ = s.prev;
 }
 
 void VisibilityCache::push_front(std::uint32_t slot) {

@@ -11,15 +11,15 @@
 //    range. Callers that need the exact disc clip the pieces themselves.
 //  - Occlusion: a wall point x is judged differently from c than from p only if a wall endpoint lies in
 //    the triangle (p, c, x), whose side pc is at most h: the error is confined to the shadow edges of
-//    wall endpoints, each moved by at most the angle asin(h / d) for an endpoint at distance d. So the
+//    wall endpoints, each turned by at most asin(h / d) (seen from an endpoint at distance d). So the
 //    error grows where walls are close to the query and vanishes as s -> 0.
 //  - A query whose segment pc meets a wall (the centre would look at the other side of that wall) is
 //    not answered from the cache: it is computed exactly from p within max_range and not stored
 //    (counted as a bypass). This keeps the triangle argument above valid.
-//  Measured by tests/unit/visibility/visibility_cache_test.cpp (0.5 m cells, 40 m range, random street
-//  positions; the test asserts the bounds): the cache misses 0.13% (synthetic city blocks) and 0.22% (the
-//  campus) of the exactly visible wall length, bound 0.5%; it adds 1.1% and 1.7%, bound 3%, of which
-//  0.11% and 0.24% lie within max_range of the query, bound 0.5%, the rest being the range inflation.
+//  Measured by tests/unit/visibility/visibility_cache_test.cpp (0.5 m cells, 40 m range, 400 random
+//  street positions; the test asserts the bounds): the cache misses 0.13% (synthetic city blocks) and
+//  0.16% (the campus) of the exactly visible wall length, bound 0.5%; it adds 1.1% and 1.7%, bound 3%,
+//  of which 0.11% and 0.08% lie within max_range of the query, bound 0.5%: the rest is range inflation.
 //
 // Memory: at most max_entries cells, least recently used evicted first; each entry holds one visible set.
 // Steady state (all slots filled and grown) allocates nothing.

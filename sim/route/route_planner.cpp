@@ -18,11 +18,13 @@ std::string fixed(double v) {
   return buf;
 }
 
-Obstacles world_obstacles(const World& world) {
+Obstacles world_obstacles(const World& world, bool with_trees) {
   Obstacles o;
   for (const Building& b : world.buildings) o.filled_polygons.push_back(b.ring);
   for (const FreeWall& w : world.free_walls) o.lines.push_back(w.segment);
-  for (const Tree& t : world.trees) o.discs.push_back({t.position, t.trunk_radius});
+  if (with_trees) {
+    for (const Tree& t : world.trees) o.discs.push_back({t.position, t.trunk_radius});
+  }
   return o;
 }
 
@@ -47,37 +49,42 @@ Status check_route_options(const RouteOptions& o) {
 Result<RoutePlanner> RoutePlanner::create(const World& world, const RouteOptions& options) {
   if (Status s = check_route_options(options); !s) return s.error();
   const double resolution = choose_grid_resolution(world.extent, options.grid_resolution, 3e7);
-  ClearanceGrid grid(world.extent, resolution, world_obstacles(world));
-  ClearanceGrid::Regions regions = grid.regions(options.cost.min_clearance);
+  // Passability counts trunks; "in the streets" (endpoint reach) counts walls only, else every open field
+  // with a few trees would pass for a street.
+  ClearanceGrid grid(world.extent, resolution, world_obstacles(world, true));
+  const ClearanceGrid walls(world.extent, resolution, world_obstacles(world, false));
+  const ClearanceGrid::Regions regions = grid.regions(options.cost.min_clearance);
+  cv::Mat1b eligible(grid.rows(), grid.cols(), uchar{0});
   std::vector<GridCell> endpoints;
   if (regions.largest != 0) {
     for (int row = 0; row < grid.rows(); ++row) {
       for (int col = 0; col < grid.cols(); ++col) {
-        const double c = grid.clearance({col, row});
-        if (regions.labels(row, col) == regions.largest && c >= options.endpoint_clearance &&
-            c <= options.endpoint_reach) {
+        if (regions.labels(row, col) == regions.largest &&
+            grid.clearance({col, row}) >= options.endpoint_clearance &&
+            walls.clearance({col, row}) <= options.endpoint_reach) {
+          eligible(row, col) = 1;
           endpoints.push_back({col, row});
         }
       }
     }
   }
   if (endpoints.empty()) {
-    return Error{"route: the map has no street with " + fixed(options.endpoint_clearance) + " to " +
-                 fixed(options.endpoint_reach) + " m clearance from the nearest wall inside its extent"};
+    return Error{"route: the map has no street with " + fixed(options.endpoint_clearance) +
+                 " m clearance within " + fixed(options.endpoint_reach) + " m of a wall inside its extent"};
   }
-  return RoutePlanner(std::move(grid), std::move(regions), std::move(endpoints), options);
+  return RoutePlanner(std::move(grid), std::move(eligible), std::move(endpoints), options);
 }
 
-RoutePlanner::RoutePlanner(ClearanceGrid grid, ClearanceGrid::Regions regions,
-                           std::vector<GridCell> endpoints, const RouteOptions& options)
+RoutePlanner::RoutePlanner(ClearanceGrid grid, cv::Mat1b eligible, std::vector<GridCell> endpoints,
+                           const RouteOptions& options)
     : grid_(std::move(grid)),
-      regions_(std::move(regions)),
+      eligible_(std::move(eligible)),
       endpoints_(std::move(endpoints)),
       options_(options) {}
 
-bool RoutePlanner::in_main_region(const Vec2& p) const {
+bool RoutePlanner::is_endpoint(const Vec2& p) const {
   const auto c = grid_.cell_of(p);
-  return c && regions_.labels(c->row, c->col) == regions_.largest;
+  return c && eligible_(c->row, c->col) != 0;
 }
 
 Pose2 RoutePlanner::random_start(Rng& rng) const {
@@ -94,9 +101,7 @@ std::optional<Vec2> RoutePlanner::random_endpoint_between(const Vec2& from, doub
     const double a = uniform(rng, -std::numbers::pi, std::numbers::pi);
     const Vec2 p = from + r * Vec2(std::cos(a), std::sin(a));
     const auto cell = grid_.cell_of(p);
-    if (!cell || regions_.labels(cell->row, cell->col) != regions_.largest) continue;
-    const double c = grid_.clearance(*cell);
-    if (c < options_.endpoint_clearance || c > options_.endpoint_reach) continue;
+    if (!cell || eligible_(cell->row, cell->col) == 0) continue;
     return grid_.centre_of(*cell);
   }
   return std::nullopt;

@@ -42,16 +42,18 @@ class RoutePlanner {
   std::optional<Pose2> kidnap_spot(const Vec2& from, Rng& rng) const;
 
   const ClearanceGrid& grid() const { return grid_; }
-  bool in_main_region(const Vec2& p) const;
+  // Whether p may be a start, goal or kidnap spot: in the largest free region, with endpoint clearance,
+  // within endpoint reach of a wall.
+  bool is_endpoint(const Vec2& p) const;
 
  private:
-  RoutePlanner(ClearanceGrid grid, ClearanceGrid::Regions regions, std::vector<GridCell> endpoints,
+  RoutePlanner(ClearanceGrid grid, cv::Mat1b eligible, std::vector<GridCell> endpoints,
                const RouteOptions& options);
   std::optional<Vec2> random_endpoint_between(const Vec2& from, double min_d, double max_d, Rng& rng) const;
 
   ClearanceGrid grid_;
-  ClearanceGrid::Regions regions_;
-  std::vector<GridCell> endpoints_;  // cells of the main region with endpoint clearance
+  cv::Mat1b eligible_;               // 1 where is_endpoint
+  std::vector<GridCell> endpoints_;  // the cells where eligible_ is 1, for uniform draws
   RouteOptions options_;
 };
 

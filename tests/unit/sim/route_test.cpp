@@ -142,6 +142,7 @@ TEST(SimRoute, KidnapJumpsTheTruthNotTheOdometry) {
   EXPECT_NEAR(largest_gt, jump, 0.1);
   EXPECT_LT(largest_odom, 0.06);
   EXPECT_TRUE(f.planner->grid().clearance_at(k.to.translation()) >= 3.0);
+  EXPECT_TRUE(f.planner->is_endpoint(k.to.translation()));
 }
 
 TEST(SimRoute, BadKidnapIndexIsRefused) {

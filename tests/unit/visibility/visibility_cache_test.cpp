@@ -42,7 +42,8 @@ TestMap synthetic_city(std::uint32_t seed, int blocks) {
           if (unit(rng) < 0.15) continue;  // a yard
           Vec2 lo = corner + Vec2(55.0 * h / houses, 27.5 * row);
           Vec2 hi = corner + Vec2(55.0 * (h + 1) / houses, 27.5 * (row + 1));
-          if (unit(rng) < 0.3) (row == 0 ? lo.y() : hi.y()) += (row == 0 ? 1 : -1) * 3 * unit(rng);  // set back
+          if (unit(rng) < 0.3)
+            (row == 0 ? lo.y() : hi.y()) += (row == 0 ? 1 : -1) * 3 * unit(rng);  // set back
           add_rectangle(map, lo, hi);
         }
       }
@@ -55,7 +56,8 @@ bool inside(const std::vector<Vec2>& ring, const Vec2& p) {
   bool in = false;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
     const Vec2 &a = ring[i], &b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
       in = !in;
   }
   return in;
@@ -100,10 +102,14 @@ Interval in_disc(const Segment& s, const Vec2& p, double r) {
   return {std::max(0.0, (-qb - sq) / qa), std::min(1.0, (-qb + sq) / qa)};
 }
 
-double overlap(const Interval& a, const Interval& b) { return std::max(0.0, std::min(a.hi, b.hi) - std::max(a.lo, b.lo)); }
+double overlap(const Interval& a, const Interval& b) {
+  return std::max(0.0, std::min(a.hi, b.hi) - std::max(a.lo, b.lo));
+}
 
-// Metres of `a` not covered by `b` (each a set of disjoint intervals per wall), optionally only inside `clip`.
-double uncovered(const std::vector<Segment>& walls, const PerWall& a, const PerWall& b, const Vec2* centre = nullptr) {
+// Metres of `a` not covered by `b` (each a set of disjoint intervals per wall), optionally only inside
+// `clip`.
+double uncovered(const std::vector<Segment>& walls, const PerWall& a, const PerWall& b,
+                 const Vec2* centre = nullptr) {
   double metres = 0;
   for (const auto& [wall, intervals] : a) {
     const Interval clip = centre ? in_disc(walls[wall], *centre, kRange) : Interval{0, 1};
@@ -111,7 +117,8 @@ double uncovered(const std::vector<Segment>& walls, const PerWall& a, const PerW
     for (const Interval& i : intervals) {
       double len = overlap(i, clip);
       if (other != b.end())
-        for (const Interval& j : other->second) len -= overlap({std::max(i.lo, clip.lo), std::min(i.hi, clip.hi)}, j);
+        for (const Interval& j : other->second)
+          len -= overlap({std::max(i.lo, clip.lo), std::min(i.hi, clip.hi)}, j);
       metres += std::max(0.0, len) * walls[wall].length();
     }
   }
@@ -139,10 +146,11 @@ CacheError measure(const TestMap& map, int queries, std::uint32_t seed) {
     err.added_in_range += uncovered(map.walls, c, e, &p);
   }
   err.bypasses = cache.stats().bypasses;
-  std::printf("cache error over %d queries: exact %.0f m visible, missed %.3f%%, added %.3f%% (%.3f%% within range), "
-              "%llu bypasses\n",
-              queries, err.exact, 100 * err.missed / err.exact, 100 * err.added / err.exact,
-              100 * err.added_in_range / err.exact, static_cast<unsigned long long>(err.bypasses));
+  std::printf(
+      "cache error over %d queries: exact %.0f m visible, missed %.3f%%, added %.3f%% (%.3f%% within range), "
+      "%llu bypasses\n",
+      queries, err.exact, 100 * err.missed / err.exact, 100 * err.added / err.exact,
+      100 * err.added_in_range / err.exact, static_cast<unsigned long long>(err.bypasses));
   return err;
 }
 
@@ -161,12 +169,14 @@ TEST(VisibilityCache, ErrorOnASyntheticCityIsWithinTheStatedBound) {
 TEST(VisibilityCache, ErrorOnTheCampusMapIsWithinTheStatedBound) {
   // The shipped map, or the OSM file it is imported from while it is not there yet.
   const std::filesystem::path yaml = std::filesystem::path(LINELOC_CONFIG_DIR) / "maps" / "campus.yaml";
-  const std::filesystem::path osm = std::filesystem::path(LINELOC_SHARED_DATA) / "osm" / "unmsm_campus_lima.osm";
+  const std::filesystem::path osm =
+      std::filesystem::path(LINELOC_SHARED_DATA) / "osm" / "unmsm_campus_lima.osm";
   Result<LineMap> loaded = Error{"unread"};
   if (std::filesystem::exists(yaml)) {
     loaded = load_map(yaml);
   } else {
-    if (!std::filesystem::exists(osm)) GTEST_SKIP() << "neither " << yaml << " nor the shared campus OSM file";
+    if (!std::filesystem::exists(osm))
+      GTEST_SKIP() << "neither " << yaml << " nor the shared campus OSM file";
     Result<ImportedMap> imported = import_map(osm);
     ASSERT_TRUE(imported.ok()) << imported.error().message;
     loaded = std::move(imported->map);
@@ -216,7 +226,8 @@ TEST(VisibilityCache, QueryAcrossAWallFromItsCellCentreIsExact) {
 TEST(VisibilityCache, EvictsLeastRecentlyUsedAndStaysBounded) {
   const TestMap map = synthetic_city(5, 3);
   const SegmentIndex index = SegmentIndex::build(map.walls).value();
-  VisibilityCache cache = VisibilityCache::create(index, kRange, {.cell_size = 0.5, .max_entries = 8}).value();
+  VisibilityCache cache =
+      VisibilityCache::create(index, kRange, {.cell_size = 0.5, .max_entries = 8}).value();
   // Street points along y = 62 (between block rows), one per cell.
   auto point = [](int i) { return Vec2(0.25 + 0.5 * i, 62.25); };
   std::size_t largest = 0;

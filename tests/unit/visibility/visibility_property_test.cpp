@@ -71,7 +71,8 @@ std::string describe(const std::vector<Segment>& walls, const Vec2& v, double ra
   std::ostringstream os;
   os.precision(17);
   os << "viewpoint (" << v.x() << ", " << v.y() << ") range " << range << " walls:";
-  for (const Segment& s : walls) os << " [" << s.a.x() << "," << s.a.y() << " " << s.b.x() << "," << s.b.y() << "]";
+  for (const Segment& s : walls)
+    os << " [" << s.a.x() << "," << s.a.y() << " " << s.b.x() << "," << s.b.y() << "]";
   return os.str();
 }
 
@@ -85,8 +86,7 @@ void check_query(const std::vector<Segment>& walls, const Vec2& v, double range,
   ++tally.queries;
 
   std::vector<PlainWall> plain;
-  for (const Segment& s : walls)
-    plain.push_back({{s.a.x(), s.a.y()}, {s.b.x(), s.b.y()}, is_radial(s, v)});
+  for (const Segment& s : walls) plain.push_back({{s.a.x(), s.a.y()}, {s.b.x(), s.b.y()}, is_radial(s, v)});
   const Xy pv{v.x(), v.y()};
 
   std::vector<int> pieces_per_wall(walls.size(), 0);
@@ -158,8 +158,10 @@ std::vector<Segment> lattice_map(std::mt19937& rng) {
       continue;
     }
     Segment s{lattice(rng, 8), lattice(rng, 8)};
-    if (k < 6) s.b.y() = s.a.y();  // many horizontal/vertical walls: collinear with each other
-    else if (k < 8) s.b.x() = s.a.x();
+    if (k < 6)
+      s.b.y() = s.a.y();  // many horizontal/vertical walls: collinear with each other
+    else if (k < 8)
+      s.b.x() = s.a.x();
     if (s.length() > 0) walls.push_back(s);
   }
   return walls;
@@ -208,7 +210,8 @@ std::vector<Segment> ring_map(std::mt19937& rng, Vec2& inside) {
     const Vec2 c(pos(rng), pos(rng));
     if (i == 0) inside = c;
     std::vector<double> angles(points(rng));
-    for (std::size_t k = 0; k < angles.size(); ++k) angles[k] = (k + 0.9 * unit(rng)) * 2 * M_PI / angles.size();
+    for (std::size_t k = 0; k < angles.size(); ++k)
+      angles[k] = (k + 0.9 * unit(rng)) * 2 * M_PI / angles.size();
     std::vector<Vec2> ring;
     for (double a : angles) ring.push_back(c + radius(rng) * Vec2(std::cos(a), std::sin(a)));
     add_ring(walls, ring);
@@ -285,8 +288,8 @@ double random_range(std::mt19937& rng, double map_size) {
 }
 
 void report(const char* family, const Tally& t) {
-  std::printf("%s: %d queries, %ld samples, %ld visible, %ld excused (unstable)\n", family, t.queries, t.samples,
-              t.visible, t.excused);
+  std::printf("%s: %d queries, %ld samples, %ld visible, %ld excused (unstable)\n", family, t.queries,
+              t.samples, t.visible, t.excused);
   // The comparison must have meant something: plenty visible and hidden, few excused.
   EXPECT_GT(t.visible, t.samples / 20);
   EXPECT_LT(t.visible, t.samples - t.samples / 20);
@@ -300,10 +303,10 @@ TEST(VisibilityProperty, LatticeMapsWithCollinearTouchingAndCrossingWalls) {
     const std::vector<Segment> walls = lattice_map(rng);
     const Segment& some = walls[rng() % walls.size()];
     const Vec2 views[] = {
-        lattice(rng, 8),                             // often exactly on walls and endpoints
-        lattice(rng, 16) / 2.0,                      // half-lattice points
-        rng() % 2 ? some.a : some.b,                 // exactly on an endpoint
-        0.5 * (some.a + some.b),                     // exactly on a wall's interior
+        lattice(rng, 8),              // often exactly on walls and endpoints
+        lattice(rng, 16) / 2.0,       // half-lattice points
+        rng() % 2 ? some.a : some.b,  // exactly on an endpoint
+        0.5 * (some.a + some.b),      // exactly on a wall's interior
         random_point_in(rng, extent_of(walls).inflated(1)),
     };
     for (const Vec2& v : views) check_query(walls, v, random_range(rng, 10), tally);
@@ -319,7 +322,8 @@ TEST(VisibilityProperty, RandomSegments) {
     for (int q = 0; q < 2; ++q)
       check_query(walls, random_point_in(rng, extent_of(walls)), random_range(rng, 25), tally);
     const Segment& some = walls[rng() % walls.size()];
-    check_query(walls, some.a + 0.3 * (some.b - some.a), random_range(rng, 25), tally);  // on a wall, up to rounding
+    check_query(walls, some.a + 0.3 * (some.b - some.a), random_range(rng, 25),
+                tally);  // on a wall, up to rounding
   }
   report("random segments", tally);
 }
@@ -357,7 +361,8 @@ TEST(VisibilityProperty, TerracesWithSharedWallsAndViewpointsOnTheCut) {
     const Vec2 corner = walls[rng() % walls.size()].a;
     check_query(walls, random_point_in(rng, box), random_range(rng, 40), tally);
     // Level with a corner: its walls' endpoints lie exactly on the -x direction, where angles wrap.
-    check_query(walls, Vec2(corner.x() + 3 + 10 * std::uniform_real_distribution<double>(0, 1)(rng), corner.y()),
+    check_query(walls,
+                Vec2(corner.x() + 3 + 10 * std::uniform_real_distribution<double>(0, 1)(rng), corner.y()),
                 random_range(rng, 40), tally);
     check_query(walls, corner, random_range(rng, 40), tally);
   }

@@ -102,7 +102,11 @@ TEST(Visibility, RadiallyAlignedWallOccludesNothing) {
 }
 
 TEST(Visibility, ViewpointInsideARoomSeesOnlyTheRoom) {
-  Scene scene({{{-2, -2}, {2, -2}}, {{2, -2}, {2, 2}}, {{2, 2}, {-2, 2}}, {{-2, 2}, {-2, -2}}, {{10, -50}, {10, 50}}});
+  Scene scene({{{-2, -2}, {2, -2}},
+               {{2, -2}, {2, 2}},
+               {{2, 2}, {-2, 2}},
+               {{-2, 2}, {-2, -2}},
+               {{10, -50}, {10, 50}}});
   const auto seen = scene.from({0.5, -0.3}, 100);
   ASSERT_EQ(seen.size(), 4u);
   for (std::uint32_t w = 0; w < 4; ++w) expect_whole(seen, w);
@@ -120,7 +124,8 @@ TEST(Visibility, ViewpointOnACornerSeesTheOtherWallsButNotItsOwn) {
 
 TEST(Visibility, ViewpointOnAWallInteriorSeesBothSides) {
   // On the bottom wall of a room: that wall is radial; the room and the street below are both in view.
-  Scene scene({{{0, 0}, {4, 0}}, {{4, 0}, {4, 4}}, {{4, 4}, {0, 4}}, {{0, 4}, {0, 0}}, {{-10, -3}, {10, -3}}});
+  Scene scene(
+      {{{0, 0}, {4, 0}}, {{4, 0}, {4, 4}}, {{4, 4}, {0, 4}}, {{0, 4}, {0, 0}}, {{-10, -3}, {10, -3}}});
   const auto seen = scene.from({2, 0}, 100);
   EXPECT_FALSE(sees(seen, 0));
   for (std::uint32_t w : {1u, 2u, 3u, 4u}) expect_whole(seen, w);

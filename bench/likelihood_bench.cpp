@@ -1,0 +1,112 @@
+// Sensor-model and filter cost on the campus map with a simulated scan (seed 1, scan 0):
+//  - BM_FieldLikelihood / BM_PaperLikelihood: one pose scored, reported per particle-sample
+//    (target <= 3 ns per sample on one core);
+//  - BM_Correction5000: one full correction of 5000 particles (target <= 20 ms on 2 cores).
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core/utility.hpp>
+
+#include "core/likelihood/field_likelihood.hpp"
+#include "core/likelihood/paper_likelihood.hpp"
+#include "core/map/map_yaml.hpp"
+#include "core/mcl/localizer.hpp"
+#include "sim/session/simulated_session.hpp"
+
+namespace lineloc {
+namespace {
+
+struct Fixture {
+  LineMap map;
+  OmniScan scan;
+  Pose2 truth;
+  bool ok = false;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture x;
+    auto map = load_map(std::string(LINELOC_CONFIG_DIR) + "/maps/campus.yaml");
+    if (!map.ok()) return x;
+    sim::SimOptions so;
+    so.seed = 1;
+    so.drive.scans = 2;
+    auto session = sim::plan_session(*map, so);
+    if (!session.ok()) return x;
+    sim::ScanRenderer renderer(*session);
+    x.scan = sim::to_omni_scan(0, renderer.render(0));
+    x.truth = session->run.scans[0].true_pose;
+    x.map = session->localizer_map;
+    x.ok = true;
+    return x;
+  }();
+  return f;
+}
+
+std::vector<Pose2> poses_around(const Pose2& c, int n) {
+  std::vector<Pose2> out;
+  for (int i = 0; i < n; ++i)
+    out.push_back({c.x + 0.01 * (i % 50), c.y + 0.01 * (i / 50), c.theta + 1e-4 * i});
+  return out;
+}
+
+void BM_FieldLikelihood(benchmark::State& state) {
+  const Fixture& f = fixture();
+  if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
+  auto field = DistanceField::build(f.map, DistanceFieldOptions{});
+  FieldLikelihood lik(*field, FieldLikelihoodOptions{});
+  const PreparedScan scan = lik.prepare(make_scan_samples(f.scan, ScanSampleOptions{}));
+  const std::vector<Pose2> poses = poses_around(f.truth, 1000);
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(lik.score(scan, poses[i++ % poses.size()]));
+  }
+  state.counters["samples"] = scan.size();
+  state.counters["ns_per_sample"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * scan.size(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FieldLikelihood);
+
+void BM_PaperLikelihood(benchmark::State& state) {
+  const Fixture& f = fixture();
+  if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
+  auto paper = PaperLikelihood::create(f.map.walls(), PaperLikelihoodOptions{});
+  (*paper)->set_grid(LocalGrid::build(f.scan, LocalGridOptions{}));
+  const VisibleSamples& samples = (*paper)->samples_at(f.truth.translation());
+  const std::vector<Pose2> poses = poses_around(f.truth, 1000);
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize((*paper)->mean_along(samples, poses[i++ % poses.size()]));
+  }
+  state.counters["samples"] = static_cast<double>(samples.x.size());
+  state.counters["ns_per_sample"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(samples.x.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PaperLikelihood);
+
+void BM_Correction5000(benchmark::State& state) {
+  const Fixture& f = fixture();
+  if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
+  LocalizerOptions o;
+  o.initial_particles = 5000;
+  o.kld.min_particles = 5000;
+  o.kld.max_particles = 5000;
+  static const OpenCvExecutor executor(64);
+  auto loc = Localizer::create(f.map, o, 1, executor);
+  if (!loc.ok()) return state.SkipWithError(loc.error().message.c_str());
+  (*loc)->reset(InitialPose{f.truth.x, f.truth.y, 1.0, f.truth.theta, 0.05});
+  (void)(*loc)->correct(f.scan);  // places the particles
+  for (auto _ : state) {
+    (*loc)->predict(Pose2{0.0, 0.0, 0.0});
+    benchmark::DoNotOptimize((*loc)->correct(f.scan));
+  }
+  state.counters["particles"] = (*loc)->particles().size();
+  state.counters["threads"] = cv::getNumThreads();
+}
+BENCHMARK(BM_Correction5000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace lineloc
+
+BENCHMARK_MAIN();
