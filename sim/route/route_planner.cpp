@@ -48,7 +48,7 @@ Status check_route_options(const RouteOptions& o) {
 
 Result<RoutePlanner> RoutePlanner::create(const World& world, const RouteOptions& options) {
   if (Status s = check_route_options(options); !s) return s.error();
-  const double resolution = choose_grid_resolution(world.extent, options.grid_resolution, 3e7);
+  const double resolution = choose_grid_resolution(world.extent, options.grid_resolution, 2e7);
   // Passability counts trunks; "in the streets" (endpoint reach) counts walls only, else every open field
   // with a few trees would pass for a street.
   ClearanceGrid grid(world.extent, resolution, world_obstacles(world, true));
@@ -87,9 +87,15 @@ bool RoutePlanner::is_endpoint(const Vec2& p) const {
   return c && eligible_(c->row, c->col) != 0;
 }
 
+Vec2 RoutePlanner::jittered_centre(const GridCell& cell, Rng& rng) const {
+  // Anywhere in the cell: spots on the raster's lattice would tell a localizer where the raster was.
+  const double h = 0.45 * grid_.resolution();
+  return grid_.centre_of(cell) + Vec2(uniform(rng, -h, h), uniform(rng, -h, h));
+}
+
 Pose2 RoutePlanner::random_start(Rng& rng) const {
   const auto i = std::uniform_int_distribution<std::size_t>(0, endpoints_.size() - 1)(rng);
-  const Vec2 p = grid_.centre_of(endpoints_[i]);
+  const Vec2 p = jittered_centre(endpoints_[i], rng);
   return {p.x(), p.y(), uniform(rng, -std::numbers::pi, std::numbers::pi)};
 }
 
@@ -102,7 +108,7 @@ std::optional<Vec2> RoutePlanner::random_endpoint_between(const Vec2& from, doub
     const Vec2 p = from + r * Vec2(std::cos(a), std::sin(a));
     const auto cell = grid_.cell_of(p);
     if (!cell || eligible_(cell->row, cell->col) == 0) continue;
-    return grid_.centre_of(*cell);
+    return jittered_centre(*cell, rng);
   }
   return std::nullopt;
 }

@@ -49,6 +49,7 @@ class RoutePlanner {
  private:
   RoutePlanner(ClearanceGrid grid, cv::Mat1b eligible, std::vector<GridCell> endpoints,
                const RouteOptions& options);
+  Vec2 jittered_centre(const GridCell& cell, Rng& rng) const;
   std::optional<Vec2> random_endpoint_between(const Vec2& from, double min_d, double max_d, Rng& rng) const;
 
   ClearanceGrid grid_;

@@ -69,9 +69,11 @@ std::string truth_yaml(const SimulatedSession& s, const WrittenSession& written)
   e << YAML::Key << "stereo" << YAML::Value << YAML::BeginMap << YAML::Key << "sigma_d" << YAML::Value
     << o.scan.stereo.sigma_d << YAML::Key << "max_depth" << YAML::Value << o.scan.stereo.max_depth
     << YAML::Key << "rays" << YAML::Value << o.scan.rays << YAML::EndMap;
-  e << YAML::Key << "classifier" << YAML::Value << YAML::BeginMap << YAML::Key << "written" << YAML::Value
-    << o.write_classifier << YAML::Key << "tree_error" << YAML::Value << o.classifier.tree_error << YAML::Key
-    << "building_miss_rate" << YAML::Value << o.classifier.building_miss_rate << YAML::EndMap;
+  // Whether the PLYs carry the building field is not recorded here: --no-classifier must change nothing
+  // but that field.
+  e << YAML::Key << "classifier" << YAML::Value << YAML::BeginMap << YAML::Key << "tree_error" << YAML::Value
+    << o.classifier.tree_error << YAML::Key << "building_miss_rate" << YAML::Value
+    << o.classifier.building_miss_rate << YAML::EndMap;
   e << YAML::Key << "points_per_scan" << YAML::Value << YAML::Flow << written.points_per_scan;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
@@ -134,9 +136,12 @@ Result<WrittenSession> write_session_files(const SimulatedSession& s, const fs::
   return written;
 }
 
-Result<WrittenSession> write_simulated_session(const SimulatedSession& s, const fs::path& out, bool force,
+Result<WrittenSession> write_simulated_session(const SimulatedSession& s, const fs::path& out_arg, bool force,
                                                const ScanProgress& progress) {
   std::error_code ec;
+  // "session/" names the folder "session", not an empty name inside it.
+  fs::path out = fs::absolute(out_arg, ec).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
   const bool exists = fs::exists(out, ec);
   if (exists && !fs::is_directory(out, ec)) return Error{out.string() + ": exists and is not a folder"};
   if (exists && !fs::is_empty(out, ec) && !force) {

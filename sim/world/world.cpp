@@ -58,7 +58,7 @@ Result<World> build_world(const LineMap& map, const WorldOptions& options, std::
     Obstacles obstacles;
     for (const Building& b : world.buildings) obstacles.filled_polygons.push_back(b.ring);
     for (const FreeWall& w : world.free_walls) obstacles.lines.push_back(w.segment);
-    const double resolution = choose_grid_resolution(world.extent, options.grid_resolution, 3e7);
+    const double resolution = choose_grid_resolution(world.extent, options.grid_resolution, 2e7);
     const ClearanceGrid grid(world.extent, resolution, obstacles);
     Rng rng = make_stream(seed, "world/trees");
     world.trees = place_trees(grid, options.trees, rng);

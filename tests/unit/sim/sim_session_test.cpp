@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -115,7 +116,7 @@ TEST(SimSession, NoClassifierChangesOnlyTheBuildingField) {
   const auto b = contents(simulate(off, tmp.path() / "b"));
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, bytes] : a) {
-    if (name.starts_with("scans/") || name == "truth.yaml") continue;  // truth.yaml records the flag
+    if (name.starts_with("scans/")) continue;
     EXPECT_TRUE(b.at(name) == bytes) << name;
   }
   for (int i = 0; i < 6; ++i) {
@@ -180,7 +181,7 @@ TEST(SimSession, RefusesANonEmptyFolderUnlessForced) {
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("--force"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "keep.txt"));
-  auto forced = write_simulated_session(*session, out, true);
+  auto forced = write_simulated_session(*session, out.string() + "/", true);  // a trailing slash too
   ASSERT_TRUE(forced) << forced.error().message;
   EXPECT_FALSE(fs::exists(out / "keep.txt"));
   EXPECT_TRUE(fs::exists(out / "session.yaml"));
@@ -201,6 +202,18 @@ TEST(SimSession, CampusMapSimulates) {
   auto session = plan_session(*map, o);
   ASSERT_TRUE(session) << session.error().message;
   EXPECT_GT(session->world.trees.size(), 100u);
+  // The robot keeps off the real campus walls too (irregular outlines, courtyards, narrow passages).
+  const std::vector<WorldWall> walls = session->world.walls();
+  for (std::size_t i = 0; i < session->run.groundtruth.size(); i += 5) {
+    const Vec2 p = session->run.groundtruth[i].pose.translation();
+    double least = 1e9;
+    for (const WorldWall& w : walls) {
+      const Vec2 e = w.segment.b - w.segment.a;
+      const double t = std::clamp((p - w.segment.a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      least = std::min(least, (w.segment.a + t * e - p).norm());
+    }
+    ASSERT_GE(least, 0.5) << p.transpose();
+  }
   const ScanRenderer renderer(*session);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_GT(renderer.render(i).size(), 4000u);
 }
