@@ -6,6 +6,7 @@
 #include <set>
 #include <span>
 
+#include "core/visibility/occlusion_horizon.hpp"
 #include "core/visibility/sweep_pieces.hpp"
 
 namespace lineloc {
@@ -40,6 +41,8 @@ struct VisibilityWorkspace::Impl {
 
   Vec2 viewpoint{0, 0};
   std::vector<IndexedSegment> near;  // walls within range, geometry copied out of the index
+  std::vector<std::pair<double, std::uint32_t>> nearest_first;  // (squared distance, index into near)
+  sweep::OcclusionHorizon horizon;
   std::vector<Bound> bounds;
   std::vector<Piece> pieces;
   std::vector<Event> events;
@@ -94,8 +97,17 @@ double clamp_param(double t, double lo, double hi) {
   return t > hi ? hi : t;
 }
 
+double distance_at(const Segment& s, double t, const Vec2& v) { return (s.a + t * (s.b - s.a) - v).norm(); }
+
+// Takes a piece into the sweep unless the horizon shows it hidden; then records what it hides.
 void push_piece(Impl& w, const Piece& p, double start_angle, double end_angle) {
   if (!(start_angle < end_angle)) return;  // no width: it would end before it starts
+  const Segment& s = *p.segment;
+  const Vec2 e = s.b - s.a;
+  const double nearest = std::clamp((w.viewpoint - s.a).dot(e) / e.squaredNorm(), p.t_lo, p.t_hi);
+  if (w.horizon.hides(start_angle, end_angle, distance_at(s, nearest, w.viewpoint))) return;
+  w.horizon.add(start_angle, end_angle,
+                std::max(distance_at(s, p.t_lo, w.viewpoint), distance_at(s, p.t_hi, w.viewpoint)));
   const auto index = static_cast<std::uint32_t>(w.pieces.size());
   w.pieces.push_back(p);
   w.events.push_back({start_angle, index, 1});
@@ -264,7 +276,19 @@ void visible_segments(const SegmentIndex& index, const std::vector<Segment>& wal
   w.events.clear();
   w.stretches.clear();
   index.segments_near(viewpoint, max_range, w.near);
-  for (const IndexedSegment& s : w.near) {
+  // Nearest walls first, so that the horizon drops the walls standing behind them.
+  w.nearest_first.clear();
+  for (std::uint32_t i = 0; i < w.near.size(); ++i) {
+    const Segment& s = w.near[i].segment;
+    const Vec2 e = s.b - s.a;
+    const double len2 = e.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((viewpoint - s.a).dot(e) / len2, 0.0, 1.0) : 0.0;
+    w.nearest_first.push_back({(s.a + t * e - viewpoint).squaredNorm(), i});
+  }
+  std::sort(w.nearest_first.begin(), w.nearest_first.end());
+  w.horizon.reset();
+  for (const auto& [unused, i] : w.nearest_first) {
+    const IndexedSegment& s = w.near[i];
     const std::span<const WallCrossing> crossings =
         s.crossed ? index.crossings(s.id) : std::span<const WallCrossing>();
     add_wall_pieces(w, s.segment, s.id, crossings, max_range);

@@ -7,10 +7,12 @@
 // straight at it) has zero angular width: it occludes nothing and is not visible. Walls that overlap
 // collinearly are all visible where they overlap (none is strictly in front of the other).
 //
-// Method: the walls within range (SegmentIndex::ids_near) are clipped to the disc, split at their proper
-// crossings (precomputed by the index) and at the -x direction where angles wrap, and swept by angle
+// Method: the walls within range (SegmentIndex::segments_near) are clipped to the disc, split at their
+// proper crossings (precomputed by the index) and at the -x direction where angles wrap, and swept by angle
 // around v with events at piece endpoints and an ordered active set (front to back). Within two
 // consecutive event angles no two active pieces cross, so the front piece is constant and visible there.
+// Walls enter nearest first, and a piece that a coarse angular horizon already shows to lie behind nearer
+// pieces is left out of the sweep (exactly: it could hide nothing visible either).
 // Every occlusion decision is an orientation test on the original wall endpoints, never on computed
 // points, so it is exact for exactly representable configurations (e.g. integer coordinates). Cost:
 // O(n log n) in the n pieces within range; no allocation once the workspace has grown.

@@ -31,17 +31,22 @@ struct PlainWall {
   bool radial;  // from the viewpoint: hides nothing, shows nothing
 };
 
-// Does the open sightline (v, p) meet wall u? A wall meeting it within 1e-9 of p's end (a wall through p,
-// e.g. one collinear with p's wall) does not hide p: the open segment excludes p.
+// Does the open sightline (v, p) meet wall u? The open segment excludes p, so a wall through p (one
+// collinear with p's wall, or crossing it at p) does not hide p; "through p" allows 1e-10 m for the
+// rounding of p itself. Walls meeting p's wall at a very shallow angle a few nanometres in front of p do
+// hide it, so the allowance is kept that small.
 bool sightline_blocked(Xy v, Xy p, const PlainWall& u) {
-  const double rx = p.x - v.x, ry = p.y - v.y;
   const double sx = u.b.x - u.a.x, sy = u.b.y - u.a.y;
+  const double len2 = sx * sx + sy * sy;
+  const double along = std::clamp(((p.x - u.a.x) * sx + (p.y - u.a.y) * sy) / len2, 0.0, 1.0);
+  if (std::hypot(u.a.x + along * sx - p.x, u.a.y + along * sy - p.y) <= 1e-10) return false;
+  const double rx = p.x - v.x, ry = p.y - v.y;
   const double den = rx * sy - ry * sx;
   if (den == 0) return false;  // parallel: collinear would make u radial
   const double wx = u.a.x - v.x, wy = u.a.y - v.y;
   const double along_sight = (wx * sy - wy * sx) / den;
   const double along_wall = (wx * ry - wy * rx) / den;
-  return along_sight > 1e-9 && along_sight < 1 - 1e-9 && along_wall >= 0 && along_wall <= 1;
+  return along_sight > 0 && along_sight < 1 && along_wall >= 0 && along_wall <= 1;
 }
 
 bool reference_visible(const std::vector<PlainWall>& walls, std::size_t w, double t, Xy v, double range) {
