@@ -153,10 +153,24 @@ void register_sim_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--range", o.scan.stereo.max_depth, "stereo range limit (depth), metres")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 500.0));
-  cmd->add_option("--map-shift", o.map_errors.max_shift, "largest shift of a building in map.yaml, metres")
+  cmd->add_option("--map-drawing", o.map_errors.drawing_sigma,
+                  "every building's drawing error in map.yaml: Gaussian shift sigma per axis, metres")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
-  cmd->add_option("--map-rotation", o.map_errors.max_rotation_deg, "largest rotation of a building, degrees")
+  cmd->add_option("--map-drawing-rotation", o.map_errors.drawing_rotation_deg,
+                  "every building's drawing error: rotation sigma, degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  cmd->add_option("--map-bad", o.map_errors.badly_drawn_fraction,
+                  "fraction of badly drawn buildings, whose error uses --map-shift and --map-rotation")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--map-shift", o.map_errors.max_shift,
+                  "largest shift of a building in map.yaml (badly drawn ones: uniform over the disc), metres")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--map-rotation", o.map_errors.max_rotation_deg,
+                  "largest rotation of a building (badly drawn ones: uniform), degrees")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 180.0));
   cmd->add_option("--map-missing", o.map_errors.missing_fraction,

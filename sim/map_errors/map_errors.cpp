@@ -10,11 +10,19 @@ namespace {
 
 FeatureError draw_error(const MapErrorOptions& o, const Vec2& pivot, Rng& rng) {
   FeatureError e;
+  e.pivot = pivot;
+  // Every draw is made whichever branch is taken, so one feature's kind does not shift the next one's draws.
+  const bool bad = uniform(rng, 0, 1) < o.badly_drawn_fraction;
   const double r = o.max_shift * std::sqrt(uniform(rng, 0, 1));
   const double a = uniform(rng, -std::numbers::pi, std::numbers::pi);
-  e.shift = r * Vec2(std::cos(a), std::sin(a));
-  e.rotation = deg2rad(uniform(rng, -o.max_rotation_deg, o.max_rotation_deg));
-  e.pivot = pivot;
+  const double bad_rotation = uniform(rng, -o.max_rotation_deg, o.max_rotation_deg);
+  Vec2 small(gaussian(rng, o.drawing_sigma), gaussian(rng, o.drawing_sigma));
+  const double small_rotation =
+      std::clamp(gaussian(rng, o.drawing_rotation_deg), -o.max_rotation_deg, o.max_rotation_deg);
+  if (small.norm() > o.max_shift) small *= o.max_shift / small.norm();
+  e.badly_drawn = bad;
+  e.shift = bad ? Vec2(r * Vec2(std::cos(a), std::sin(a))) : small;
+  e.rotation = deg2rad(bad ? bad_rotation : small_rotation);
   return e;
 }
 
@@ -41,6 +49,11 @@ Status check_map_error_options(const MapErrorOptions& o) {
   if (!(o.max_shift >= 0)) return Error{"map errors: the shift must be >= 0 m"};
   if (!(o.max_rotation_deg >= 0 && o.max_rotation_deg <= 180)) {
     return Error{"map errors: the rotation must be in [0, 180] degrees"};
+  }
+  if (!(o.drawing_sigma >= 0)) return Error{"map errors: the drawing sigma must be >= 0 m"};
+  if (!(o.drawing_rotation_deg >= 0)) return Error{"map errors: the drawing rotation must be >= 0 degrees"};
+  if (!(o.badly_drawn_fraction >= 0 && o.badly_drawn_fraction <= 1)) {
+    return Error{"map errors: the badly drawn fraction must be in [0, 1]"};
   }
   if (!(o.missing_fraction >= 0 && o.missing_fraction <= 1)) {
     return Error{"map errors: the missing fraction must be in [0, 1]"};

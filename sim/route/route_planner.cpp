@@ -52,7 +52,8 @@ Result<RoutePlanner> RoutePlanner::create(const World& world, const RouteOptions
   // Passability counts trunks; "in the streets" (endpoint reach) counts walls only, else every open field
   // with a few trees would pass for a street.
   ClearanceGrid grid(world.extent, resolution, world_obstacles(world, true));
-  const ClearanceGrid walls(world.extent, resolution, world_obstacles(world, false));
+  // The extent's edge is no wall: a spot near the edge of the map but far from any building is no street.
+  const ClearanceGrid walls(world.extent, resolution, world_obstacles(world, false), false);
   const ClearanceGrid::Regions regions = grid.regions(options.cost.min_clearance);
   cv::Mat1b eligible(grid.rows(), grid.cols(), uchar{0});
   std::vector<GridCell> endpoints;

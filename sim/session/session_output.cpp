@@ -56,13 +56,19 @@ std::string truth_yaml(const SimulatedSession& s, const WrittenSession& written)
     << oe.left_scale << YAML::Key << "right_scale" << YAML::Value << oe.right_scale << YAML::Key
     << "track_width" << YAML::Value << o.drive.odometry.track_width << YAML::Key << "assumed_track_width"
     << YAML::Value << oe.assumed_track_width << YAML::EndMap;
-  int missing_polygons = 0, missing_segments = 0;
-  for (const FeatureError& f : s.map_errors.polygons) missing_polygons += f.missing;
+  int missing_polygons = 0, missing_segments = 0, badly_drawn = 0;
+  for (const FeatureError& f : s.map_errors.polygons) {
+    missing_polygons += f.missing;
+    badly_drawn += f.badly_drawn && !f.missing;
+  }
   for (const FeatureError& f : s.map_errors.segments) missing_segments += f.missing;
-  e << YAML::Key << "map_errors" << YAML::Value << YAML::BeginMap << YAML::Key << "max_shift" << YAML::Value
-    << o.map_errors.max_shift << YAML::Key << "max_rotation_deg" << YAML::Value
-    << o.map_errors.max_rotation_deg << YAML::Key << "missing_polygons" << YAML::Value << missing_polygons
-    << YAML::Key << "missing_segments" << YAML::Value << missing_segments << YAML::EndMap;
+  e << YAML::Key << "map_errors" << YAML::Value << YAML::BeginMap << YAML::Key << "drawing_sigma"
+    << YAML::Value << o.map_errors.drawing_sigma << YAML::Key << "drawing_rotation_deg" << YAML::Value
+    << o.map_errors.drawing_rotation_deg << YAML::Key << "badly_drawn_fraction" << YAML::Value
+    << o.map_errors.badly_drawn_fraction << YAML::Key << "badly_drawn_polygons" << YAML::Value << badly_drawn
+    << YAML::Key << "max_shift" << YAML::Value << o.map_errors.max_shift << YAML::Key << "max_rotation_deg"
+    << YAML::Value << o.map_errors.max_rotation_deg << YAML::Key << "missing_polygons" << YAML::Value
+    << missing_polygons << YAML::Key << "missing_segments" << YAML::Value << missing_segments << YAML::EndMap;
   e << YAML::Key << "world" << YAML::Value << YAML::BeginMap << YAML::Key << "buildings" << YAML::Value
     << s.world.buildings.size() << YAML::Key << "free_walls" << YAML::Value << s.world.free_walls.size()
     << YAML::Key << "trees" << YAML::Value << s.world.trees.size() << YAML::EndMap;

@@ -26,13 +26,13 @@ double choose_grid_resolution(const Box2& extent, double preferred, double max_c
   return std::max(preferred, std::sqrt(area / max_cells));
 }
 
-ClearanceGrid::ClearanceGrid(const Box2& extent, double resolution, const Obstacles& obstacles)
+ClearanceGrid::ClearanceGrid(const Box2& extent, double resolution, const Obstacles& obstacles,
+                             bool border_is_obstacle)
     : extent_(extent), resolution_(resolution) {
   const int cols = std::max(3, static_cast<int>(std::ceil(extent.size().x() / resolution)));
   const int rows = std::max(3, static_cast<int>(std::ceil(extent.size().y() / resolution)));
   cv::Mat1b free_space(rows, cols, uchar{255});
-  // The border is an obstacle: the robot is to stay inside the map's extent.
-  cv::rectangle(free_space, cv::Rect(0, 0, cols, rows), cv::Scalar(0), 1);
+  if (border_is_obstacle) cv::rectangle(free_space, cv::Rect(0, 0, cols, rows), cv::Scalar(0), 1);
   for (const std::vector<Vec2>& ring : obstacles.filled_polygons) {
     if (ring.size() < 3) continue;
     std::vector<cv::Point> pts;

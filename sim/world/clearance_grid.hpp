@@ -33,7 +33,10 @@ double choose_grid_resolution(const Box2& extent, double preferred, double max_c
 
 class ClearanceGrid {
  public:
-  ClearanceGrid(const Box2& extent, double resolution, const Obstacles& obstacles);
+  // With border_is_obstacle the grid's edge counts as an obstacle (a robot that is to stay inside the
+  // extent); without it only the obstacles do (distances to walls, where the edge is no wall).
+  ClearanceGrid(const Box2& extent, double resolution, const Obstacles& obstacles,
+                bool border_is_obstacle = true);
 
   double resolution() const { return resolution_; }
   int cols() const { return clearance_.cols; }

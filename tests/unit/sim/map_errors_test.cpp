@@ -17,6 +17,7 @@ TEST(SimMapErrors, ShiftsAndRotationsAreBoundedAndRigid) {
   const LineMap truth = make_block_map(spec);
   MapErrorOptions o;
   o.missing_fraction = 0;
+  o.badly_drawn_fraction = 1;  // every building takes the large error, so the bounds are exercised
   Rng rng = make_stream(1, "map_errors");
   MapErrorReport report;
   const LineMap map = perturb_map(truth, o, rng, &report);
@@ -50,6 +51,37 @@ TEST(SimMapErrors, ShiftsAndRotationsAreBoundedAndRigid) {
   EXPECT_GT(largest_rotation, deg2rad(0.8 * o.max_rotation_deg));
 }
 
+TEST(SimMapErrors, MostBuildingsAreDrawnWellAndSomeBadly) {
+  BlockMapSpec spec;
+  spec.blocks_x = 20;
+  spec.blocks_y = 20;
+  const LineMap truth = make_block_map(spec);
+  MapErrorOptions o;
+  o.missing_fraction = 0;
+  Rng rng = make_stream(4, "map_errors");
+  MapErrorReport report;
+  perturb_map(truth, o, rng, &report);
+  int bad = 0;
+  double good_sq = 0, bad_sq = 0;
+  for (const FeatureError& f : report.polygons) {
+    EXPECT_LE(f.shift.norm(), o.max_shift + 1e-9);
+    if (f.badly_drawn) {
+      ++bad;
+      bad_sq += f.shift.squaredNorm();
+    } else {
+      good_sq += f.shift.squaredNorm();
+    }
+  }
+  const int n = static_cast<int>(report.polygons.size());
+  ASSERT_EQ(n, 400);
+  // 15% of 400 = 60, binomial sd ~7.
+  EXPECT_GT(bad, 35);
+  EXPECT_LT(bad, 85);
+  // Well drawn: RMS shift sqrt(2) * 0.2 m; badly drawn: uniform over the 2 m disc, RMS 2 / sqrt(2) m.
+  EXPECT_NEAR(std::sqrt(good_sq / (n - bad)), std::sqrt(2.0) * o.drawing_sigma, 0.05);
+  EXPECT_NEAR(std::sqrt(bad_sq / bad), o.max_shift / std::sqrt(2.0), 0.25);
+}
+
 TEST(SimMapErrors, ExactlyTheRequestedFractionIsMissing) {
   BlockMapSpec spec;
   spec.blocks_x = 10;
@@ -70,6 +102,8 @@ TEST(SimMapErrors, ExactlyTheRequestedFractionIsMissing) {
 TEST(SimMapErrors, ZeroErrorsGiveTheSameMap) {
   const LineMap truth = make_block_map({});
   MapErrorOptions o;
+  o.drawing_sigma = 0;
+  o.drawing_rotation_deg = 0;
   o.max_shift = 0;
   o.max_rotation_deg = 0;
   o.missing_fraction = 0;

@@ -165,3 +165,34 @@ TEST(SimRoute, MapWithoutStreetsIsRefused) {
 
 }  // namespace
 }  // namespace lineloc::sim
+
+namespace lineloc::sim {
+namespace {
+
+TEST(SimRoute, StartsAreNearBuildingsNotNearTheMapEdge) {
+  // Two buildings in the middle of a wide empty extent: the extent's edge is no wall, so a start must be
+  // within reach of a building, never in the open margin along the edge.
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {30, 0}, {30, 20}, {0, 20}}, 10.0, "a"});
+  map.polygons.push_back({{{0, 40}, {30, 40}, {30, 60}, {0, 60}}, 10.0, "b"});
+  map.polygons.push_back({{{-300, -300}, {-299, -300}, {-299, -299}}, 3.0, "corner_a"});
+  map.polygons.push_back({{{300, 300}, {299, 300}, {299, 299}}, 3.0, "corner_b"});
+  WorldOptions wo;
+  wo.trees.enabled = false;
+  auto world = build_world(map, wo, 1);
+  ASSERT_TRUE(world) << world.error().message;
+  RouteOptions ro;
+  auto planner = RoutePlanner::create(*world, ro);
+  ASSERT_TRUE(planner) << planner.error().message;
+  const std::vector<Segment> walls = map.walls();
+  for (int i = 0; i < 200; ++i) {
+    Rng rng = make_stream(static_cast<uint64_t>(i), "start");
+    const Pose2 start = planner->random_start(rng);
+    double nearest = 1e9;
+    for (const Segment& w : walls) nearest = std::min(nearest, distance_to_segment(start.translation(), w));
+    ASSERT_LE(nearest, ro.endpoint_reach + 1.0) << start.x << " " << start.y;
+  }
+}
+
+}  // namespace
+}  // namespace lineloc::sim
