@@ -68,11 +68,13 @@ int run(const ReplayArgs& args) {
         }
       }
       std::fprintf(stderr,
-                   "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f particles %d "
+                   "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f gain %.2f cov "
+                   "%.3f/%.3f particles %d "
                    "modes %zu %s%s\n",
                    step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share,
-                   r.estimate.particles, r.estimate.hypotheses.size(),
-                   r.estimate.converged ? "converged" : "searching", err.c_str());
+                   r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
+                   r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching",
+                   err.c_str());
     }
     if (args.render_dir.empty() || !render_error.empty()) return;
     ScanFigureInput fig;

@@ -30,6 +30,8 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   pending_init_ = initial;
   needs_init_ = true;
   ever_converged_ = false;
+  last_converged_ = false;
+  challengers_ = ParticleSet{};
   w_slow_ = w_fast_ = 0;
   particles_.clear();
 }
@@ -37,6 +39,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
 void Localizer::predict(const Pose2& delta) {
   if (needs_init_) return;  // the start region is searched at the first scan; motion before it is moot
   apply_motion(particles_, delta, options_.motion, rng_);
+  for (Pose2& c : challengers_.poses) c = c.compose(delta);
 }
 
 void Localizer::score(const ScanSamples& samples, const ParticleSet& set, std::vector<double>& out) {
@@ -106,24 +109,102 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
   needs_init_ = false;
 }
 
-void Localizer::inject_from_search(const ScanSamples& samples, double share, CorrectionReport& report) {
+void Localizer::recover(const ScanSamples& samples, double share, CorrectionReport& report) {
+  // A scan that sees mostly clutter fits some far place better than the truth; such places do not stay
+  // consistent with the odometry. So a challenger must win twice: a global search nominates the places
+  // that beat the tracked fit by min_gain, they travel with the odometry, and only if one of them (or a
+  // place near it) beats the tracked fit again at the next scan are particles injected there.
+  const RecoveryOptions& rec = options_.recovery;
+  auto best_of = [&](const ParticleSet& set, std::vector<double>& ll) {
+    score(samples, set, ll);
+    return ll.empty() ? -1e300 : *std::max_element(ll.begin(), ll.end());
+  };
+  std::vector<double> ll;
+  if (!challengers_.poses.empty()) {
+    // Jittered copies cover the odometry's error since the challengers were found.
+    ParticleSet probe;
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (const Pose2& c : challengers_.poses) {
+      probe.push_back(c);
+      for (int k = 0; k < rec.challenger_jitter; ++k) {
+        probe.push_back(
+            {c.x + 0.5 * g(rng_), c.y + 0.5 * g(rng_), wrap_angle(c.theta + deg2rad(3.0) * g(rng_))});
+      }
+    }
+    const double best = best_of(probe, ll);
+    report.challenger_gain = best - report.fit;
+    challengers_ = ParticleSet{};
+    if (report.challenger_gain >= rec.min_gain) {
+      std::vector<size_t> order(ll.size());
+      std::iota(order.begin(), order.end(), size_t{0});
+      const size_t keep = std::min<size_t>(order.size(), static_cast<size_t>(rec.challengers));
+      std::partial_sort(order.begin(), order.begin() + static_cast<long>(keep), order.end(),
+                        [&](size_t a, size_t b) { return ll[a] > ll[b]; });
+      std::vector<Pose2> top;
+      for (size_t i = 0; i < keep && ll[order[i]] - report.fit >= rec.min_gain; ++i) {
+        top.push_back(probe.poses[order[i]]);
+      }
+      // Negative evidence: the challenger's own visible walls must be confirmed by the scan at least as
+      // well as the tracked estimate's are.
+      std::vector<double> cov(top.size() + 1);
+      std::vector<Pose2> asked = top;
+      asked.push_back(estimate().pose);
+      model_->coverage_all(asked, cov, executor_);
+      report.coverage_tracked = cov.back();
+      std::vector<size_t> by_cov;
+      for (size_t i = 0; i < top.size(); ++i) {
+        report.coverage_challenger = std::max(report.coverage_challenger, cov[i]);
+        if (cov[i] >= cov.back() + rec.min_coverage_gain) by_cov.push_back(i);
+      }
+      std::sort(by_cov.begin(), by_cov.end(), [&](size_t a, size_t b) { return cov[a] > cov[b]; });
+      std::vector<Pose2> centres;
+      for (size_t i = 0; i < by_cov.size() && i < static_cast<size_t>(rec.inject_centres); ++i) {
+        centres.push_back(top[by_cov[i]]);
+      }
+      inject_around(centres, share, report);
+      return;
+    }
+  }
   std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
                                                     options_.global_search, executor_);
   report.searched = static_cast<int>(candidates.size());
   if (candidates.empty()) return;
+  ParticleSet probe;
+  for (const Candidate& c : candidates) probe.push_back(c.pose);
+  best_of(probe, ll);
+  ParticleSet passed;
+  for (size_t i = 0; i < ll.size(); ++i) {
+    if (ll[i] - report.fit >= rec.min_gain) passed.push_back(probe.poses[i]);
+  }
+  if (passed.poses.empty()) return;
+  // Rank the nominees by how well the scan confirms their own visible walls, and carry the best.
+  std::vector<double> cov(passed.size());
+  model_->coverage_all(passed.poses, cov, executor_);
+  std::vector<size_t> order(passed.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  const size_t keep = std::min<size_t>(order.size(), static_cast<size_t>(rec.challengers));
+  std::partial_sort(order.begin(), order.begin() + static_cast<long>(keep), order.end(),
+                    [&](size_t a, size_t b) { return cov[a] > cov[b]; });
+  for (size_t i = 0; i < keep; ++i) challengers_.push_back(passed.poses[order[i]]);
+  report.challengers = challengers_.size();
+}
+
+void Localizer::inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report) {
+  if (centres.empty()) return;
   const int n = particles_.size();
   const int n_inject = static_cast<int>(std::round(share * n));
-  // Keep a posterior-distributed remainder, then append the candidates, all at equal weight.
+  // Keep a posterior-distributed remainder, then append particles around the confirmed challengers. The
+  // injected share starts inject_log_penalty nats behind: the new hypotheses still have to earn their place.
   std::vector<double> w;
   normalized_weights(particles_.log_weights, w);
   const std::vector<int> keep = low_variance_indices(w, n - n_inject, rng_);
   ParticleSet next;
   for (int i : keep) next.push_back(particles_.poses[i]);
-  const GlobalSearchOptions& so = options_.global_search;
-  for (const Pose2& p :
-       spawn_around(candidates, n_inject, so.position_step, deg2rad(so.heading_step_deg), rng_)) {
-    next.push_back(p);
-  }
+  std::vector<Candidate> candidates;
+  for (const Pose2& c : centres) candidates.push_back({c, 0.0});
+  const double penalty = options_.recovery.inject_log_penalty;
+  for (const Pose2& p : spawn_around(candidates, n_inject, 0.5, deg2rad(3.0), rng_))
+    next.push_back(p, -penalty);
   particles_ = std::move(next);
   report.injected = n_inject;
 }
@@ -251,21 +332,30 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + rec.alpha_slow * (w_avg - w_slow_);
     w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
     report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
-    if (report.inject_share >= rec.min_inject) {
-      inject_from_search(samples, std::min(report.inject_share, rec.max_inject), report);
-      score(samples, particles_, ll);
-      w_fast_ = w_slow_;  // one injection per drop; the averages restart from the new particle set
+    if (report.inject_share >= rec.min_inject || !challengers_.poses.empty()) {
+      recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject), report);
+      if (report.injected > 0) {
+        score(samples, particles_, ll);
+        w_fast_ = w_slow_;  // one injection per drop; the averages restart from the new particle set
+      }
     }
   }
   report.stages = tempered_update(samples, ll);
   std::vector<double> w;
   normalized_weights(particles_.log_weights, w);
-  if (effective_sample_size(w) < options_.tempering.resample_ess * particles_.size()) {
-    const std::vector<int> probe = low_variance_indices(w, particles_.size(), rng_);
-    const int bins = occupied_bins(particles_, probe, options_.kld);
-    resample(kld_particle_count(bins, options_.kld));
+  // Resample when the weights have degenerated, and also when the posterior has become so focused that
+  // the KLD bound asks for far fewer particles than there are: a converged filter tracks on a few
+  // thousand particles instead of carrying the start's twenty thousand along.
+  const std::vector<int> probe = low_variance_indices(w, particles_.size(), rng_);
+  const int wanted = kld_particle_count(occupied_bins(particles_, probe, options_.kld), options_.kld);
+  // Shrinking waits for convergence: a multi-modal posterior right after the start search keeps its
+  // particles until the wrong modes have died out.
+  const bool shrink = last_converged_ && wanted < options_.tempering.shrink_below * particles_.size();
+  if (effective_sample_size(w) < options_.tempering.resample_ess * particles_.size() || shrink) {
+    resample(wanted);
   }
   report.estimate = estimate();
+  last_converged_ = report.estimate.converged;
   if (report.estimate.converged) ever_converged_ = true;
   return report;
 }

@@ -24,12 +24,16 @@ namespace lineloc {
 class SensorModelImpl;
 
 struct CorrectionReport {
-  int samples = 0;          // scan samples used after preprocessing
-  int stages = 0;           // annealing stages this scan needed (1 = plain update)
-  int searched = 0;         // candidates a (global or local) search produced, 0 when none ran
-  int injected = 0;         // particles replaced by recovery
-  double fit = 0;           // weighted mean log-likelihood per sample before the update
-  double inject_share = 0;  // 1 - w_fast / w_slow
+  int samples = 0;                 // scan samples used after preprocessing
+  int stages = 0;                  // annealing stages this scan needed (1 = plain update)
+  int searched = 0;                // candidates a (global or local) search produced, 0 when none ran
+  int injected = 0;                // particles replaced by recovery
+  double fit = 0;                  // weighted mean log-likelihood per sample before the update
+  double inject_share = 0;         // 1 - w_fast / w_slow
+  double challenger_gain = 0;      // best challenger's fit minus the tracked fit, when recovery tested them
+  size_t challengers = 0;          // places nominated by this scan's search, to be confirmed at the next scan
+  double coverage_tracked = 0;     // share of the estimate's visible walls the scan confirms (when tested)
+  double coverage_challenger = 0;  // the best challenger's
   Estimate estimate;
 };
 
@@ -53,7 +57,8 @@ class Localizer {
  private:
   Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor);
   void seed_from_search(const ScanSamples& samples, CorrectionReport& report);
-  void inject_from_search(const ScanSamples& samples, double share, CorrectionReport& report);
+  void recover(const ScanSamples& samples, double share, CorrectionReport& report);
+  void inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report);
   void score(const ScanSamples& samples, const ParticleSet& set, std::vector<double>& out);
   int tempered_update(const ScanSamples& samples, std::vector<double>& ll);
   void resample(int count);
@@ -67,7 +72,11 @@ class Localizer {
   std::optional<InitialPose> pending_init_;  // region of the next search
   bool needs_init_ = true;
   bool ever_converged_ = false;
+  bool last_converged_ = false;
   double w_slow_ = 0, w_fast_ = 0;
+  // Places a global search found to fit the last scan clearly better than the tracked particles, moved
+  // along with the odometry since; they become particles only if they win the next scan too.
+  ParticleSet challengers_;
 };
 
 }  // namespace lineloc

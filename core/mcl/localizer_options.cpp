@@ -32,12 +32,21 @@ Status validate(const LocalizerOptions& o) {
   if (!(t.resample_ess > 0 && t.resample_ess <= 1)) {
     return Error{"localization.tempering.resample_ess must be in (0,1]"};
   }
+  if (!(t.shrink_below >= 0 && t.shrink_below <= 1)) {
+    return Error{"localization.tempering.shrink_below must be in [0,1]"};
+  }
   const RecoveryOptions& r = o.recovery;
   if (!(r.alpha_slow > 0 && r.alpha_slow < r.alpha_fast && r.alpha_fast <= 1)) {
     return Error{"localization.recovery: need 0 < alpha_slow < alpha_fast <= 1"};
   }
   if (!(r.min_inject >= 0 && r.min_inject <= r.max_inject && r.max_inject <= 1)) {
     return Error{"localization.recovery: need 0 <= min_inject <= max_inject <= 1"};
+  }
+  if (!(r.inject_log_penalty >= 0)) return Error{"localization.recovery.inject_log_penalty must be >= 0"};
+  if (!(r.min_gain >= 0)) return Error{"localization.recovery.min_gain must be >= 0"};
+  if (r.challengers < 1 || r.challenger_jitter < 0 || r.inject_centres < 1) {
+    return Error{
+        "localization.recovery: need challengers >= 1, inject_centres >= 1 and challenger_jitter >= 0"};
   }
   const KldOptions& k = o.kld;
   if (!(k.epsilon > 0) || !(k.bin_xy > 0) || !(k.bin_theta_deg > 0)) {

@@ -35,7 +35,8 @@ struct TemperingOptions {
   double move_min_xy = 0.05;
   double move_max_theta_deg = 4.0;
   double move_min_theta_deg = 0.3;
-  double resample_ess = 0.5;  // after a scan, resample when ESS < resample_ess * N
+  double resample_ess = 0.5;  // after a scan, resample when ESS < resample_ess * N...
+  double shrink_below = 0.5;  // ...or when the KLD bound asks for fewer than shrink_below * N particles
 };
 
 struct RecoveryOptions {
@@ -46,6 +47,18 @@ struct RecoveryOptions {
   double alpha_fast = 0.6;
   double min_inject = 0.25;  // below this share nothing is injected (normal scan-to-scan variation)
   double max_inject = 0.5;
+  // Injected candidates start this many nats behind the tracked particles: the prior odds against a
+  // kidnap, and the bias of picking the best few of millions of poses, which on a scan that sees little
+  // always finds some far place that fits a little better than the truth. A real kidnap costs the tracked
+  // particles far more than this within one or two scans.
+  double inject_log_penalty = 12.0;
+  // Inject only when the best candidate's fit (mean log-likelihood per sample) beats the tracked fit by
+  // this much.
+  double min_gain = 0.5;
+  double min_coverage_gain = 0.0;  // ...and confirm its visible walls at least this much better
+  int inject_centres = 20;         // injected particles are spread around at most this many confirmed places
+  int challengers = 200;           // at most this many nominated places carried to the next scan
+  int challenger_jitter = 8;       // jittered copies of each scored at the confirming scan (odometry error)
 };
 
 struct LocalizerOptions {

@@ -13,12 +13,12 @@ Status validate(const MotionNoise& n) {
 }
 
 void apply_motion(ParticleSet& particles, const Pose2& delta, const MotionNoise& n, std::mt19937_64& rng) {
-  const double dist = std::hypot(delta.x, delta.y);
+  const double root_dist = std::sqrt(std::hypot(delta.x, delta.y));
   const double turn_deg = std::abs(rad2deg(delta.theta));
-  const double sx = n.min_xy + n.x_per_metre * dist;
-  const double sy = n.min_xy + n.y_per_metre * dist;
+  const double sx = n.min_xy + n.x_per_metre * root_dist;
+  const double sy = n.min_xy + n.y_per_metre * root_dist;
   const double st =
-      deg2rad(n.min_theta_deg + n.theta_deg_per_metre * dist + n.theta_deg_per_degree * turn_deg);
+      deg2rad(n.min_theta_deg + n.theta_deg_per_metre * root_dist + n.theta_deg_per_degree * turn_deg);
   std::normal_distribution<double> g(0.0, 1.0);
   for (Pose2& p : particles.poses) {
     const Pose2 noisy{delta.x + sx * g(rng), delta.y + sy * g(rng), delta.theta + st * g(rng)};

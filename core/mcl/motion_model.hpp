@@ -1,6 +1,10 @@
 // Odometry motion model (paper): the odometry increment, applied in each particle's own frame, plus
-// independent Gaussian noise whose sigma grows with the distance travelled (0.05 m, 0.05 m, 1.0 deg per
-// metre) and, beyond the paper, with the angle turned and a small floor.
+// independent Gaussian noise of sigma 0.05 m, 0.05 m, 1.0 deg per metre travelled. "Independent per metre"
+// is read as a random walk: each metre adds that sigma in quadrature, so d metres give sigma * sqrt(d).
+// That reading is the one that does not depend on how finely the motion is split (one 5 m step and fifty
+// 10 cm steps spread the particles alike; a sigma linear in d would not). Beyond the paper: a term
+// proportional to the angle turned (a track-width error scales every turn alike, so it does not average
+// out) and a small floor per update.
 #pragma once
 
 #include <random>
@@ -11,9 +15,9 @@
 namespace lineloc {
 
 struct MotionNoise {
-  double x_per_metre = 0.05;           // metres of sigma along the robot's x per metre travelled
-  double y_per_metre = 0.05;           // metres of sigma along y per metre travelled
-  double theta_deg_per_metre = 1.0;    // degrees of sigma per metre travelled
+  double x_per_metre = 0.05;           // metres of sigma along the robot's x per sqrt(metre) travelled
+  double y_per_metre = 0.05;           // metres of sigma along y per sqrt(metre) travelled
+  double theta_deg_per_metre = 1.0;    // degrees of sigma per sqrt(metre) travelled
   double theta_deg_per_degree = 0.05;  // degrees of sigma per degree turned
   double min_xy = 0.02;                // metres, any motion
   double min_theta_deg = 0.2;          // degrees, any motion

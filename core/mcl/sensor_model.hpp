@@ -22,6 +22,10 @@ class SensorModelImpl {
   // Prepares the current scan; score_all then scores poses against it.
   void prepare(const OmniScan& scan, const ScanSamples& samples);
   void score_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
+  // How much of the map walls visible from each pose the current scan's local grid confirms (the paper's
+  // mean along the visible lines, in grid units). Negative evidence for recovery: a far place that fits
+  // the points but whose own nearby walls returned nothing scores low. Built on first use.
+  void coverage_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
 
   const DistanceField& field() const { return *field_; }
   const FieldLikelihood& likelihood() const { return *likelihood_; }
@@ -35,7 +39,12 @@ class SensorModelImpl {
   std::unique_ptr<FieldLikelihood> likelihood_;
   std::unique_ptr<PaperLikelihood> paper_;  // only with SensorModel::kPaper
   LocalGridOptions grid_options_;
+  PaperLikelihoodOptions paper_options_;
   PreparedScan prepared_;
+  std::vector<Segment> walls_;                 // for the coverage model, built on first use
+  std::unique_ptr<PaperLikelihood> coverage_;  // the paper model used as a coverage check
+  const OmniScan* scan_ = nullptr;             // the scan being corrected (valid during correct())
+  bool coverage_grid_ready_ = false;
 };
 
 }  // namespace lineloc

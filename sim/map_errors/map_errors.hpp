@@ -16,7 +16,7 @@ namespace lineloc::sim {
 struct MapErrorOptions {
   double drawing_sigma = 0.2;  // metres per axis: every feature's Gaussian shift (clipped to max_shift)
   double drawing_rotation_deg = 0.3;   // sigma of every feature's rotation (clipped to max_rotation_deg)
-  double badly_drawn_fraction = 0.15;  // features whose error is drawn from the large ranges below instead
+  double badly_drawn_fraction = 0.05;  // features whose error is drawn from the large ranges below instead
   double max_shift = 2.0;              // metres: badly drawn features are shifted uniformly over this disc
   double max_rotation_deg = 2.0;       // badly drawn features are rotated uniformly in [-r, r]
   double missing_fraction = 0.05;      // of the buildings, and of the free walls (rounded to whole ones)

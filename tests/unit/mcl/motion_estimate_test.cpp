@@ -21,8 +21,28 @@ TEST(MotionModel, AppliesIncrementInParticleFrameWithScaledNoise) {
   for (const Pose2& p : ps.poses) vy += (p.y - my) * (p.y - my);
   EXPECT_NEAR(mx, 10.0, 0.01);
   EXPECT_NEAR(my, 2.0, 0.01);
-  // Along-track sigma = min_xy + 0.05 m/m * 2 m = 0.12 m.
-  EXPECT_NEAR(std::sqrt(vy / ps.size()), 0.12, 0.01);
+  // Along-track sigma = min_xy + 0.05 m * sqrt(2 m) = 0.0907 m.
+  EXPECT_NEAR(std::sqrt(vy / ps.size()), 0.02 + 0.05 * std::sqrt(2.0), 0.005);
+}
+
+TEST(MotionModel, SpreadDoesNotDependOnHowTheMotionIsSplit) {
+  MotionNoise noise;
+  noise.min_xy = 0;
+  noise.min_theta_deg = 0;
+  auto along_track_sigma = [&](int steps) {
+    ParticleSet ps;
+    for (int i = 0; i < 4000; ++i) ps.push_back({0.0, 0.0, 0.0});
+    std::mt19937_64 rng(2);
+    for (int k = 0; k < steps; ++k) apply_motion(ps, {4.0 / steps, 0.0, 0.0}, noise, rng);
+    double mx = 0, v = 0;
+    for (const Pose2& p : ps.poses) mx += p.x;
+    mx /= ps.size();
+    for (const Pose2& p : ps.poses) v += (p.x - mx) * (p.x - mx);
+    return std::sqrt(v / ps.size());
+  };
+  // 0.05 m * sqrt(4 m) = 0.1 m along track, whether in one step or in forty.
+  EXPECT_NEAR(along_track_sigma(1), 0.1, 0.006);
+  EXPECT_NEAR(along_track_sigma(40), 0.1, 0.006);
 }
 
 TEST(Estimate, CircularMeanAcrossThePiCut) {

@@ -58,6 +58,7 @@ TEST(SimMapErrors, MostBuildingsAreDrawnWellAndSomeBadly) {
   const LineMap truth = make_block_map(spec);
   MapErrorOptions o;
   o.missing_fraction = 0;
+  o.badly_drawn_fraction = 0.15;
   Rng rng = make_stream(4, "map_errors");
   MapErrorReport report;
   perturb_map(truth, o, rng, &report);
