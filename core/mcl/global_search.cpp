@@ -35,11 +35,22 @@ std::vector<Vec2> candidate_positions(const DistanceField& field, const SearchRe
   return out;
 }
 
-ScanSamples strided(const ScanSamples& in, int max_samples) {
+// The search scores few samples, so it takes the most building-like ones: of the samples ranked by building
+// weight, the best third (at least max_samples), then an even stride over them in their original (angular)
+// order. Trees the classifier half-believes are what make a coarse search pick far places.
+ScanSamples search_subset(const ScanSamples& in, int max_samples) {
   if (static_cast<int>(in.samples.size()) <= max_samples) return in;
+  std::vector<size_t> order(in.samples.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  const size_t pool = std::max(static_cast<size_t>(max_samples), in.samples.size() / 3);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return in.samples[a].weight > in.samples[b].weight; });
+  order.resize(pool);
+  std::sort(order.begin(), order.end());
   ScanSamples out;
-  const double stride = static_cast<double>(in.samples.size()) / max_samples;
-  for (int i = 0; i < max_samples; ++i) out.samples.push_back(in.samples[static_cast<size_t>(i * stride)]);
+  const double stride = static_cast<double>(pool) / max_samples;
+  for (int i = 0; i < max_samples; ++i)
+    out.samples.push_back(in.samples[order[static_cast<size_t>(i * stride)]]);
   for (const ScanSample& s : out.samples) out.total_weight += s.weight;
   return out;
 }
@@ -51,7 +62,7 @@ std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const Sc
                                      const Executor& executor) {
   const DistanceField& field = likelihood.field();
   const std::vector<Vec2> positions = candidate_positions(field, region, o.position_step);
-  const PreparedScan prepared = likelihood.prepare(strided(scan, o.max_samples), o.sigma);
+  const PreparedScan prepared = likelihood.prepare(search_subset(scan, o.max_samples), o.sigma);
   const int n_headings = std::max(1, static_cast<int>(std::lround(360.0 / o.heading_step_deg)));
   const int n_pos = static_cast<int>(positions.size());
   const int n_samples = prepared.size();
