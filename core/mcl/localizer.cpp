@@ -69,6 +69,17 @@ std::vector<Pose2> spawn_around(const std::vector<Candidate>& candidates, int co
   return out;
 }
 
+// Indices of the k largest values, largest first.
+std::vector<size_t> best_first(const std::vector<double>& values, size_t k) {
+  std::vector<size_t> order(values.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  k = std::min(k, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<long>(k), order.end(),
+                    [&](size_t a, size_t b) { return values[a] > values[b]; });
+  order.resize(k);
+  return order;
+}
+
 SearchRegion whole_map(const DistanceField& field) {
   return SearchRegion{field.map_extent(), std::nullopt, 0};
 }
@@ -135,14 +146,10 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
     report.challenger_gain = best - report.fit;
     challengers_ = ParticleSet{};
     if (report.challenger_gain >= rec.min_gain) {
-      std::vector<size_t> order(ll.size());
-      std::iota(order.begin(), order.end(), size_t{0});
-      const size_t keep = std::min<size_t>(order.size(), static_cast<size_t>(rec.challengers));
-      std::partial_sort(order.begin(), order.begin() + static_cast<long>(keep), order.end(),
-                        [&](size_t a, size_t b) { return ll[a] > ll[b]; });
       std::vector<Pose2> top;
-      for (size_t i = 0; i < keep && ll[order[i]] - report.fit >= rec.min_gain; ++i) {
-        top.push_back(probe.poses[order[i]]);
+      for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
+        if (ll[i] - report.fit < rec.min_gain) break;
+        top.push_back(probe.poses[i]);
       }
       // Negative evidence: the challenger's own visible walls must be confirmed by the scan at least as
       // well as the tracked estimate's are.
@@ -180,12 +187,8 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   // Rank the nominees by how well the scan confirms their own visible walls, and carry the best.
   std::vector<double> cov(passed.size());
   model_->coverage_all(passed.poses, cov, executor_);
-  std::vector<size_t> order(passed.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  const size_t keep = std::min<size_t>(order.size(), static_cast<size_t>(rec.challengers));
-  std::partial_sort(order.begin(), order.begin() + static_cast<long>(keep), order.end(),
-                    [&](size_t a, size_t b) { return cov[a] > cov[b]; });
-  for (size_t i = 0; i < keep; ++i) challengers_.push_back(passed.poses[order[i]]);
+  for (size_t i : best_first(cov, static_cast<size_t>(rec.challengers)))
+    challengers_.push_back(passed.poses[i]);
   report.challengers = challengers_.size();
 }
 
