@@ -51,11 +51,28 @@ file(GLOB_RECURSE SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
 add_library(lineloc_sim STATIC ${SIM_SOURCES})
 target_link_libraries(lineloc_sim PUBLIC lineloc_core)
 
+# drivers/: device drivers, each a pure codec plus a thin I/O shell. Depends on core only.
+file(GLOB_RECURSE DRIVER_SOURCES CONFIGURE_DEPENDS drivers/*.cpp)
+list(FILTER DRIVER_SOURCES EXCLUDE REGEX ".*/drivers/sim/.*")
+add_library(lineloc_drivers STATIC ${DRIVER_SOURCES})
+target_link_libraries(lineloc_drivers PUBLIC lineloc_core Threads::Threads)
+
+# drivers/sim/: simulated devices that speak the real protocols (pty, unix sockets). Depends on sim and core.
+file(GLOB_RECURSE DRIVER_SIM_SOURCES CONFIGURE_DEPENDS drivers/sim/*.cpp)
+if(DRIVER_SIM_SOURCES)
+  add_library(lineloc_drivers_sim STATIC ${DRIVER_SIM_SOURCES})
+  target_link_libraries(lineloc_drivers_sim PUBLIC lineloc_drivers lineloc_sim lineloc_core Threads::Threads)
+else()
+  add_library(lineloc_drivers_sim INTERFACE)
+  target_link_libraries(lineloc_drivers_sim INTERFACE lineloc_drivers lineloc_sim lineloc_core)
+endif()
+
 # tools/: the `lineloc` command. Everything but main.cpp goes in a library the tests link too.
 file(GLOB_RECURSE TOOLS_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
 list(FILTER TOOLS_SOURCES EXCLUDE REGEX ".*/tools/main\\.cpp$")
 add_library(lineloc_tools STATIC ${TOOLS_SOURCES})
-target_link_libraries(lineloc_tools PUBLIC lineloc_sim lineloc_core CLI11::CLI11 Threads::Threads)
+target_link_libraries(lineloc_tools PUBLIC lineloc_drivers_sim lineloc_drivers lineloc_sim lineloc_core CLI11::CLI11
+                      Threads::Threads)
 target_compile_definitions(lineloc_tools PUBLIC LINELOC_VERSION="${PROJECT_VERSION}"
                            LINELOC_SOURCE_MAP="${LINELOC_DEFAULT_MAP}")
 add_executable(lineloc tools/main.cpp)
@@ -64,6 +81,13 @@ target_link_libraries(lineloc PRIVATE lineloc_tools)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+
+# libFuzzer targets (tests/fuzz/): a separate clang build, `cmake -DLINELOC_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++`;
+# scripts/fuzz.sh builds and runs each for a time budget.
+option(LINELOC_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(LINELOC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(LINELOC_BUILD_BENCH)
   find_package(benchmark QUIET)

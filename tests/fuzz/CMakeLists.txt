@@ -1,0 +1,12 @@
+# Each fuzzer compiles only the pure codec sources it exercises (no I/O, no libraries beyond core headers),
+# so the fuzz build stays small: lineloc_add_fuzzer(NAME SOURCES...) with sources relative to the repo root.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "LINELOC_FUZZ needs clang++ (libFuzzer)")
+endif()
+function(lineloc_add_fuzzer name)
+  list(TRANSFORM ARGN PREPEND "${PROJECT_SOURCE_DIR}/")
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen)
+endfunction()
