@@ -35,6 +35,10 @@ find_package(BZip2 REQUIRED)
 find_package(EXPAT REQUIRED)
 find_package(Threads REQUIRED)
 find_path(OSMIUM_INCLUDE_DIR osmium/osm.hpp REQUIRED)
+# Device libraries for drivers/ only (DESIGN.md §1: core/ never sees them).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DC1394 REQUIRED IMPORTED_TARGET libdc1394-2)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 
 include_directories(${PROJECT_SOURCE_DIR})
 set(LINELOC_DEFAULT_MAP "${PROJECT_SOURCE_DIR}/config/maps/campus.yaml")
@@ -55,7 +59,7 @@ target_link_libraries(lineloc_sim PUBLIC lineloc_core)
 file(GLOB_RECURSE DRIVER_SOURCES CONFIGURE_DEPENDS drivers/*.cpp)
 list(FILTER DRIVER_SOURCES EXCLUDE REGEX ".*/drivers/sim/.*")
 add_library(lineloc_drivers STATIC ${DRIVER_SOURCES})
-target_link_libraries(lineloc_drivers PUBLIC lineloc_core Threads::Threads)
+target_link_libraries(lineloc_drivers PUBLIC lineloc_core PkgConfig::DC1394 PkgConfig::LIBUSB Threads::Threads)
 
 # drivers/sim/: simulated devices that speak the real protocols (pty, unix sockets). Depends on sim and core.
 file(GLOB_RECURSE DRIVER_SIM_SOURCES CONFIGURE_DEPENDS drivers/sim/*.cpp)

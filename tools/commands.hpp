@@ -16,5 +16,7 @@ void register_replay_command(CLI::App& app, CommandContext& ctx);  // replay
 void register_eval_command(CLI::App& app, CommandContext& ctx);    // eval
 void register_demo_command(CLI::App& app, CommandContext& ctx);    // demo (the README's main job)
 void register_suite_command(CLI::App& app, CommandContext& ctx);   // suite (acceptance over many sessions)
+void register_probe_command(CLI::App& app, CommandContext& ctx);   // probe (devices found on this machine)
+void register_camera_command(CLI::App& app, CommandContext& ctx);  // camera (grab frames through the decoder)
 
 }  // namespace lineloc::tools
