@@ -162,3 +162,31 @@ TEST(Xb3SimCamera, LifecycleIsEnforced) {
 
 }  // namespace
 }  // namespace lineloc::drivers
+
+namespace lineloc::drivers {
+namespace {
+
+TEST(Xb3SimCamera, RandomFaultsAreAllAccountedFor) {
+  SimCameraOptions options = unpaced();
+  options.drop_rate = 0.1;
+  options.corrupt_rate = 0.05;
+  options.seed = 7;
+  SimCameraSource camera(options);
+  CameraConfig config;
+  config.layout = {ColourCoding::kRaw16, 64, 48, default_sensor_map(ColourCoding::kRaw16)};
+  ASSERT_TRUE(camera.configure(config).ok());
+  ASSERT_TRUE(camera.start().ok());
+  for (int i = 0; i < 500; ++i) {
+    FrameLease lease;
+    ASSERT_EQ(camera.next_frame(std::chrono::milliseconds(10), lease), FrameStatus::kOk);
+  }
+  const auto& s = camera.stats();
+  EXPECT_GT(s.driver.drops.load(), 20u);
+  EXPECT_GT(s.corrupt.load(), 5u);
+  // Every generated frame is delivered, counted lost or counted corrupt (the simulator stops generating at
+  // the frame it delivers, so no loss is still unseen).
+  EXPECT_EQ(s.driver.frames.load() + s.driver.drops.load() + s.corrupt.load(), camera.frames_generated());
+}
+
+}  // namespace
+}  // namespace lineloc::drivers
