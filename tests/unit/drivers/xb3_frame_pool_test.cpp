@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <deque>
+#include <mutex>
+#include <thread>
+
 #include "drivers/xb3/frame_gap_detector.hpp"
 #include "drivers/xb3/frame_pool.hpp"
 
@@ -23,6 +27,48 @@ TEST(Xb3FramePool, LeasesReturnTheirBufferWhenDestroyedOrMoved) {
   EXPECT_EQ(pool.acquire(), a);
   pool.release(a);
   pool.release(b);
+  EXPECT_EQ(pool.in_use(), 0);
+}
+
+TEST(Xb3FramePool, LeasesReleasedOnAnotherThreadAreReusedWithoutLoss) {
+  // The daemon's shape: the camera thread fills buffers, a consumer thread holds and drops the leases.
+  FramePool pool;
+  pool.allocate(4, 64);
+  std::mutex m;
+  std::deque<FrameLease> queue;
+  constexpr int kFrames = 2000;
+  std::thread consumer([&] {
+    for (int got = 0; got < kFrames;) {
+      FrameLease lease;
+      {
+        std::lock_guard lock(m);
+        if (!queue.empty()) {
+          lease = std::move(queue.front());
+          queue.pop_front();
+        }
+      }
+      if (!lease) {
+        std::this_thread::yield();
+        continue;
+      }
+      EXPECT_EQ(lease.frame().bytes[0], static_cast<uint8_t>(lease.frame().sequence));  // not overwritten
+      ++got;
+    }
+  });
+  for (int sent = 0; sent < kFrames;) {
+    const int index = pool.acquire();
+    if (index < 0) {
+      std::this_thread::yield();
+      continue;
+    }
+    pool.buffer(index)[0] = static_cast<uint8_t>(sent);
+    const auto bytes = pool.buffer(index);
+    std::lock_guard lock(m);
+    queue.emplace_back(&pool, index,
+                       RawFrame{static_cast<uint64_t>(sent), 0, {}, {bytes.data(), bytes.size()}});
+    ++sent;
+  }
+  consumer.join();
   EXPECT_EQ(pool.in_use(), 0);
 }
 
