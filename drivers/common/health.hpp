@@ -17,6 +17,8 @@ const char* to_string(Health health);
 
 // Monotonic nanoseconds (CLOCK_MONOTONIC): the one clock every device timestamp is put on.
 int64_t monotonic_ns();
+// Sleeps `seconds` on that clock (restarting after signals); <= 0 returns at once. Does not allocate.
+void sleep_for_s(double seconds);
 
 struct DriverCounters {
   std::atomic<uint64_t> frames{0};       // units of data delivered (frames, replies, CAN frames)
