@@ -4,10 +4,10 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,11 +42,10 @@ int fail(int code, const std::string& message) {
   return code;
 }
 
-std::optional<double> number(const std::string& s) {
+bool number(const std::string& s, double* v) {
   char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0') return std::nullopt;
-  return v;
+  *v = std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0';
 }
 
 // The action words as actions, or an error naming the bad word.
@@ -66,12 +65,12 @@ Result<std::vector<PtuAction>> parse_actions(const std::vector<std::string>& w,
         out.push_back({PtuAction::kSweep, {}});
         continue;
       }
-      const auto pan = i + 1 < w.size() ? number(w[i + 1]) : std::nullopt;
-      const auto tilt = i + 2 < w.size() ? number(w[i + 2]) : std::nullopt;
-      if (!pan || !tilt) return Error{"move needs two numbers: move PAN TILT (degrees)"};
-      if (!limits.contains(bc::Axis::kPan, *pan) || !limits.contains(bc::Axis::kTilt, *tilt))
+      double pan = 0, tilt = 0;
+      if (i + 2 >= w.size() || !number(w[i + 1], &pan) || !number(w[i + 2], &tilt))
+        return Error{"move needs two numbers: move PAN TILT (degrees)"};
+      if (!limits.contains(bc::Axis::kPan, pan) || !limits.contains(bc::Axis::kTilt, tilt))
         return Error{"move " + w[i + 1] + " " + w[i + 2] + ": outside pan -180..180, tilt -60..60 deg"};
-      out.push_back({PtuAction::kMove, {*pan, *tilt}});
+      out.push_back({PtuAction::kMove, {pan, tilt}});
       i += 2;
     } else {
       return Error{"unknown action '" + w[i] + "' (expected home, move PAN TILT, sweep or status)"};

@@ -177,9 +177,8 @@ Result<PanTilt> BiclopsDriver::move_to(PanTilt target) {
     return Error{msg};
   }
   const std::array<int32_t, kAxisCount> counts{deg_to_counts(target.pan_deg), deg_to_counts(target.tilt_deg)};
-  Result<PanTilt> last = Error{"biclops: no move attempted"};
   for (int attempt = 0; attempt < o_.move_attempts; ++attempt) {
-    last = move_once(counts);
+    Result<PanTilt> last = move_once(counts);
     if (!last) return last;
     if (std::fabs(last->pan_deg - target.pan_deg) <= o_.position_tolerance_deg &&
         std::fabs(last->tilt_deg - target.tilt_deg) <= o_.position_tolerance_deg)

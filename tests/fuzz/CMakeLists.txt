@@ -10,3 +10,6 @@ function(lineloc_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE Eigen3::Eigen)
 endfunction()
+
+lineloc_add_fuzzer(biclops_reply_fuzz drivers/biclops/reply_parser.cpp drivers/biclops/packet.cpp
+                   drivers/biclops/protocol.cpp)
