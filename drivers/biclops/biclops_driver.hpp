@@ -84,6 +84,9 @@ class BiclopsDriver {
   // Polls GetEventStatus on the axes in `mask` until each shows one of `bits`; returns the last status words.
   Result<std::array<uint16_t, kAxisCount>> wait_events(uint16_t mask, uint16_t bits);
   Result<PanTilt> move_once(const std::array<int32_t, kAxisCount>& counts);
+  Status move_axis_and_wait(Axis axis, int32_t counts);
+  // Moves toward `toward_counts` with the capture armed; the latched count at the home edge.
+  Result<int32_t> capture_edge(Axis axis, int32_t toward_counts);
   Result<int32_t> home_axis(Axis axis);
   Status zero_at(Axis axis, int32_t home_counts);
 

@@ -1,7 +1,9 @@
 // Host-driven homing (DESIGN.md §3). The home switch is a half-range flag, so GetSignalStatus says on which
 // side of the home edge the axis is; the axis moves toward the edge with the capture source on the home
-// switch, the chip latches the encoder count at the edge (event CaptureReceived), the axis returns to that
-// count, and AdjustActualPosition shifts the encoder so the edge reads 0.
+// switch, the chip latches the encoder count at the edge (event CaptureReceived), a second slow crossing
+// refines it, the axis returns to that count, and AdjustActualPosition shifts the encoder so the edge reads
+// 0.
+#include <algorithm>
 #include <cmath>
 
 #include "drivers/biclops/biclops_driver.hpp"
@@ -12,6 +14,7 @@ namespace {
 
 constexpr uint16_t kFailureEvents = event::kMotionError | event::kPositiveLimit | event::kNegativeLimit;
 constexpr int32_t kZeroToleranceCounts = 2;
+constexpr double kFineBackoffDeg = 2;
 
 }  // namespace
 
@@ -33,46 +36,62 @@ Result<HomingResult> BiclopsDriver::home() {
   return out;
 }
 
+Status BiclopsDriver::move_axis_and_wait(Axis axis, int32_t counts) {
+  const auto clear_motion = static_cast<uint16_t>(~(event::kMotionComplete | kFailureEvents));
+  if (Status st = set16(axis, Opcode::kResetEventStatus, clear_motion); !st) return st;
+  if (Status st = set32(axis, Opcode::kSetPosition, counts); !st) return st;
+  if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();
+  if (auto done = wait_events(axis_mask(axis), event::kMotionComplete); !done) return done.error();
+  return ok_status();
+}
+
+Result<int32_t> BiclopsDriver::capture_edge(Axis axis, int32_t toward_counts) {
+  // Reading the capture register re-arms it; then forget any earlier CaptureReceived.
+  if (Result<Reply> rearm = req(axis, Opcode::kGetCaptureValue); !rearm) return rearm.error();
+  const auto clear =
+      static_cast<uint16_t>(~(event::kMotionComplete | event::kCaptureReceived | kFailureEvents));
+  if (Status st = set16(axis, Opcode::kResetEventStatus, clear); !st) return st.error();
+  if (Status st = set32(axis, Opcode::kSetPosition, toward_counts); !st) return st.error();
+  if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();
+  auto ev = wait_events(axis_mask(axis), event::kCaptureReceived | event::kMotionComplete);
+  if (!ev) return ev.error();
+  if (!((*ev)[static_cast<int>(axis)] & event::kCaptureReceived))
+    return Error{"the home switch did not change state where it was expected"};
+  Result<Reply> captured = req(axis, Opcode::kGetCaptureValue);
+  if (!captured) return captured.error();
+  return captured->value32();
+}
+
 Result<int32_t> BiclopsDriver::home_axis(Axis axis) {
-  const uint16_t mask = axis_mask(axis);
   if (Status st = set16(axis, Opcode::kSetCaptureSource, static_cast<uint16_t>(CaptureSource::kHome)); !st)
     return st.error();
-  if (Result<Reply> rearm = req(axis, Opcode::kGetCaptureValue); !rearm) return rearm.error();
-  const auto clear_motion = static_cast<uint16_t>(~(event::kMotionComplete | kFailureEvents));
-  const auto clear_all = static_cast<uint16_t>(clear_motion & ~event::kCaptureReceived);
-  if (Status st = set16(axis, Opcode::kResetEventStatus, clear_all); !st) return st.error();
   Result<Reply> signals = req(axis, Opcode::kGetSignalStatus);
   if (!signals) return signals.error();
-  const bool above_home = (signals->value16() & signal::kHome) != 0;
-  if (Status st = set_profile(axis, o_.homing_velocity_deg_s); !st) return st.error();
+  const int32_t dir = (signals->value16() & signal::kHome) != 0 ? -1 : 1;  // toward the edge
   Result<int32_t> start = actual_counts(axis);
   if (!start) return start;
 
-  // Search: more than the whole travel toward the edge; the capture comes first.
+  // Coarse: more than the whole travel toward the edge at homing speed; the capture comes first.
   const SoftLimits& l = o_.limits;
   const double travel_deg =
       axis == Axis::kPan ? l.pan_max_deg - l.pan_min_deg : l.tilt_max_deg - l.tilt_min_deg;
-  const int32_t search = deg_to_counts(travel_deg + 10);
-  if (Status st = set32(axis, Opcode::kSetPosition, *start + (above_home ? -search : search)); !st)
-    return st.error();
-  if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();
-  auto ev = wait_events(mask, event::kCaptureReceived | event::kMotionComplete);
-  if (!ev) return ev.error();
-  if (!((*ev)[static_cast<int>(axis)] & event::kCaptureReceived))
-    return Error{"the home switch never changed state over the whole travel"};
-  Result<Reply> captured = req(axis, Opcode::kGetCaptureValue);
-  if (!captured) return captured.error();
-  const int32_t edge = captured->value32();
+  if (Status st = set_profile(axis, o_.homing_velocity_deg_s); !st) return st.error();
+  Result<int32_t> coarse = capture_edge(axis, *start + dir * deg_to_counts(travel_deg + 10));
+  if (!coarse) return coarse;
+  // Fine: back off to the side we came from and cross again slowly. The chip latches once per servo cycle,
+  // so the edge is known to (crossing speed x cycle): 0.18 deg at 180 deg/s, 0.02 deg at a tenth of it.
+  const int32_t backoff = deg_to_counts(kFineBackoffDeg);
+  if (Status st = move_axis_and_wait(axis, *coarse - dir * backoff); !st) return st.error();
+  if (Status st = set_profile(axis, std::max(1.0, o_.homing_velocity_deg_s / 10)); !st) return st.error();
+  Result<int32_t> edge = capture_edge(axis, *coarse + dir * backoff);
+  if (!edge) return edge;
 
   // Back to the edge and stand still there, so the re-zeroing is exact.
-  if (Status st = set16(axis, Opcode::kResetEventStatus, clear_motion); !st) return st.error();
-  if (Status st = set32(axis, Opcode::kSetPosition, edge); !st) return st.error();
-  if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();
-  if (auto done = wait_events(mask, event::kMotionComplete); !done) return done.error();
+  if (Status st = move_axis_and_wait(axis, *edge); !st) return st.error();
   sleep_for_s(o_.settle_s);
-  if (Status st = zero_at(axis, edge); !st) return st.error();
+  if (Status st = zero_at(axis, *edge); !st) return st.error();
   if (Status st = set_profile(axis, o_.velocity_deg_s); !st) return st.error();
-  return edge;
+  return *edge;
 }
 
 Status BiclopsDriver::zero_at(Axis axis, int32_t home_counts) {

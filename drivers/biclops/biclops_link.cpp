@@ -74,21 +74,35 @@ BiclopsLink::Attempt BiclopsLink::attempt(const CommandPacket& packet, int reply
 }
 
 BiclopsLink::Attempt BiclopsLink::resync() {
-  port_.flush_input();
+  // Two confirmations. The NoOp goes to the tilt axis, so its checksum byte is not 0 and a chip holding one
+  // or two stray zeros (we sent more than it needed because its answer was slow) misframes it and answers
+  // with an error; an all-zero NoOp would pass. Three strays can still frame our NoOp as a valid one, but
+  // then GetVersion comes out misframed too and gets a 2-byte answer where 6 were due. Each round waits
+  // longer after every zero, so a slow chip stops being over-fed.
+  const CommandPacket noop = encode_command(o_.address, Axis::kTilt, Opcode::kNoOp);
+  const CommandPacket version = encode_command(o_.address, Axis::kPan, Opcode::kGetVersion);
   const std::array<uint8_t, 1> zero{0};
-  bool answered = false;
-  for (int i = 0; i < o_.resync_max_bytes && !answered && !cancelled_.load(); ++i) {
-    if (port_.write_all(zero, timeout_ms(o_.reply_timeout_s)) == IoStatus::kLost) return Attempt::kLost;
-    std::array<uint8_t, 8> buf;
-    std::size_t n = 0;
-    if (port_.read_some(buf, timeout_ms(o_.resync_byte_wait_s), &n) == IoStatus::kLost) return Attempt::kLost;
-    answered = n > 0;
+  double wait_s = o_.resync_byte_wait_s;
+  Attempt result = Attempt::kNoReply;
+  for (int round = 0; round < 4 && !cancelled_.load();
+       ++round, wait_s = std::min(2 * wait_s, o_.reply_timeout_s)) {
+    port_.flush_input();
+    bool answered = false;
+    for (int i = 0; i < o_.resync_max_bytes && !answered && !cancelled_.load(); ++i) {
+      if (port_.write_all(zero, timeout_ms(o_.reply_timeout_s)) == IoStatus::kLost) return Attempt::kLost;
+      std::array<uint8_t, 8> buf;
+      std::size_t n = 0;
+      if (port_.read_some(buf, timeout_ms(wait_s), &n) == IoStatus::kLost) return Attempt::kLost;
+      answered = n > 0;
+    }
+    if (!answered) continue;
+    sleep_for_s(wait_s);  // let the rest of that answer arrive so the flush in attempt() takes it
+    Reply reply;
+    result = attempt(noop, 0, &reply);
+    if (result == Attempt::kOk) result = attempt(version, 2, &reply);
+    if (result == Attempt::kOk || result == Attempt::kLost) return result;
   }
-  if (!answered) return Attempt::kNoReply;
-  sleep_for_s(
-      o_.resync_byte_wait_s);  // let the rest of that answer arrive so the flush in attempt() takes it
-  Reply reply;
-  return attempt(encode_command(o_.address, Axis::kPan, Opcode::kNoOp), 0, &reply);
+  return result;
 }
 
 bool BiclopsLink::reconnect() {
@@ -145,8 +159,8 @@ Result<Reply> BiclopsLink::request(Axis axis, Opcode op, std::span<const uint16_
     if (tries == o_.max_retries) break;
     ++tries;
     counters_.retries.fetch_add(1, std::memory_order_relaxed);
-    // After an error status the chip is in step with us; after silence it may hold half a packet.
-    if (last == Attempt::kNoReply && resync() == Attempt::kLost) usable = recover_from_loss();
+    // Silence means the chip may hold half a packet; an error status may mean it frames our packets wrong.
+    if (resync() == Attempt::kLost) usable = recover_from_loss();
   }
   finish_request(true, false);
   if (!usable) return Error{o_.port + ": device lost (" + to_string(op) + " on " + axis_name(axis) + ")"};

@@ -24,7 +24,7 @@ struct LinkOptions {
   uint8_t address = 0;
   double reply_timeout_s = 0.1;      // 9600 baud moves ~1 byte/ms, so a reply is due within a few ms
   int max_retries = 4;               // attempts = 1 + max_retries
-  double resync_byte_wait_s = 0.02;  // how long to wait for an answer after each 0x00
+  double resync_byte_wait_s = 0.02;  // wait for an answer after each 0x00 (doubles each resync round)
   int resync_max_bytes = 16;         // a partial packet needs at most 7 zeros, a NoOp of zeros 4 more
   double reconnect_initial_s = 0.05;
   double reconnect_max_s = 0.5;  // backoff cap: bounds how long after the device returns we notice

@@ -14,16 +14,17 @@ thread_local bool t_counting = false;
 std::atomic<uint64_t> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t n) {
+// noinline: inlined into a caller, GCC pairs malloc with the caller's delete and warns of a mismatch.
+[[gnu::noinline]] void* operator new(std::size_t n) {
   if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void* operator new[](std::size_t n) { return operator new(n); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace lineloc::drivers::biclops {
 namespace {
@@ -41,9 +42,10 @@ class AllocationScope {
 
 TEST(BiclopsAllocation, TheCounterSeesAnAllocation) {
   AllocationScope scope;
-  auto* p = new int(3);
+  // A direct call: a new-expression may legally be optimized away.
+  void* p = ::operator new(16);
   const uint64_t n = scope.count();
-  delete p;
+  ::operator delete(p);
   t_counting = false;
   EXPECT_EQ(n, 1u);
 }

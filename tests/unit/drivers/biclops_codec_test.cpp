@@ -89,8 +89,9 @@ TEST(BiclopsCodec, DeviceSideParserDecodesEveryVector) {
     CommandParser::Step step = CommandParser::Step::kNeedMore;
     for (std::size_t i = 0; i < c.bytes.size(); ++i) {
       step = parser.push(c.bytes[i]);
-      if (i + 1 < c.bytes.size())
+      if (i + 1 < c.bytes.size()) {
         EXPECT_EQ(step, CommandParser::Step::kNeedMore) << to_string(c.op) << " byte " << i;
+      }
     }
     ASSERT_EQ(step, CommandParser::Step::kCommand) << to_string(c.op);
     EXPECT_EQ(parser.command().opcode, static_cast<uint8_t>(c.op));
