@@ -53,8 +53,13 @@ class BiclopsDriver {
   Status configure(const BiclopsOptions& options);
   // Opens the port, reads the version, sets motor and profile parameters on both axes.
   Status start();
-  // Closes the port; a running request on another thread gives up soon.
+  // Closes the port. Call it from the driving thread; from elsewhere call cancel() first and let the
+  // driving thread return.
   void stop();
+  // Makes a running request, move or reconnect on the driving thread give up soon (any thread).
+  void cancel() {
+    if (link_) link_->cancel();
+  }
 
   Result<HomingResult> home();
   // Moves both axes to `target` and returns the actual position after settling.

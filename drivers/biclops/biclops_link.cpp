@@ -163,6 +163,7 @@ Result<Reply> BiclopsLink::request(Axis axis, Opcode op, std::span<const uint16_
     if (resync() == Attempt::kLost) usable = recover_from_loss();
   }
   finish_request(true, false);
+  if (cancelled_.load()) return Error{o_.port + ": cancelled (" + to_string(op) + ")"};
   if (!usable) return Error{o_.port + ": device lost (" + to_string(op) + " on " + axis_name(axis) + ")"};
   return Error{o_.port + ": no valid reply to " + to_string(op) + " on " + axis_name(axis) + " after " +
                std::to_string(o_.max_retries + 1) + " attempts"};

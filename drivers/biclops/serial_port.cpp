@@ -75,7 +75,10 @@ Status SerialPort::open(const std::string& path, int baud) {
 }
 
 void SerialPort::close() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0) {
+    ioctl(fd_, TIOCNXCL);  // the flag outlives us while anyone else holds the tty (a pty's master side)
+    ::close(fd_);
+  }
   fd_ = -1;
 }
 
