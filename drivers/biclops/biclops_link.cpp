@@ -152,6 +152,7 @@ Result<Reply> BiclopsLink::request(Axis axis, Opcode op, std::span<const uint16_
       return reply;
     }
     counters_.errors.fetch_add(1, std::memory_order_relaxed);
+    if (last == Attempt::kNoReply) counters_.drops.fetch_add(1, std::memory_order_relaxed);  // a reply lost
     if (last == Attempt::kLost) {
       usable = recover_from_loss();
       continue;

@@ -3,6 +3,8 @@
 // until a byte comes back, then NoOp); a hang-up closes the port and reopens the same path with backoff
 // (health kDown meanwhile) and then resends. Thread context: one thread calls open/request/close; health(),
 // counters() and cancel() may be called from any thread. request() does not allocate unless it fails.
+// Counters: frames = valid replies, errors = failed attempts, retries = resends, drops = replies that never
+// came (timeouts), reconnects = reopenings after a hang-up.
 #pragma once
 
 #include <atomic>

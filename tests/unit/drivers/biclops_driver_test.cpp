@@ -73,10 +73,12 @@ void sweep_under_byte_faults(const char* what, sim::BiclopsSimFaults faults, uin
   const sim::BiclopsSimStats s = rig.device->stats();
   std::cout << "[biclops] " << what << ": " << s.bytes_dropped << " bytes dropped, " << s.bytes_corrupted
             << " corrupted; driver: " << c.frames << " replies, " << c.retries << " retries, " << c.errors
-            << " errors\n";
+            << " errors, " << c.drops << " replies lost\n";
   ::testing::Test::RecordProperty("retries", static_cast<int>(c.retries));
   EXPECT_GT(s.bytes_dropped + s.bytes_corrupted, 0u);
   EXPECT_GT(c.retries, 0u);
+  EXPECT_GT(c.drops, 0u);
+  EXPECT_LE(c.drops, c.errors);
 }
 
 TEST(BiclopsDriver, SweepCompletesWithOnePercentOfBytesCorrupted) {
