@@ -18,5 +18,6 @@ void register_demo_command(CLI::App& app, CommandContext& ctx);    // demo (the 
 void register_suite_command(CLI::App& app, CommandContext& ctx);   // suite (acceptance over many sessions)
 void register_probe_command(CLI::App& app, CommandContext& ctx);   // probe (devices found on this machine)
 void register_camera_command(CLI::App& app, CommandContext& ctx);  // camera (grab frames through the decoder)
+void register_ptu_command(CLI::App& app, CommandContext& ctx);     // ptu (Biclops pan-tilt head)
 
 }  // namespace lineloc::tools
