@@ -32,6 +32,7 @@ const Pose2& WheelOdometry::step(double true_left, double true_right) {
       left_scale_ * true_left + gaussian(rng_, options_.noise * std::sqrt(std::abs(true_left)));
   const double right =
       right_scale_ * true_right + gaussian(rng_, options_.noise * std::sqrt(std::abs(true_right)));
+  last_measured_ = {left, right};
   pose_ = integrate_arc(pose_, left, right, assumed_track_);
   return pose_;
 }

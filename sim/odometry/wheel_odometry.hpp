@@ -29,6 +29,13 @@ class WheelOdometry {
   // identity at the start).
   const Pose2& step(double true_left, double true_right);
   const Pose2& pose() const { return pose_; }
+  // The wheel travel the encoders measured in the last step (scale errors and noise applied): what a CAN
+  // odometry device counts in ticks.
+  struct Travel {
+    double left = 0;
+    double right = 0;
+  };
+  const Travel& last_measured() const { return last_measured_; }
 
   double left_scale() const { return left_scale_; }
   double right_scale() const { return right_scale_; }
@@ -41,6 +48,7 @@ class WheelOdometry {
   double right_scale_ = 1;
   double assumed_track_ = 0;
   Pose2 pose_;
+  Travel last_measured_;
 };
 
 // Wheel travel of a differential-drive base moving at (v, w) for dt seconds.

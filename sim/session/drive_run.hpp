@@ -56,6 +56,9 @@ struct DrivenRun {
   double route_length = 0;  // metres actually driven (a kidnapping carries the robot, it does not drive)
   std::optional<Kidnap> kidnap;
   OdometryErrors odometry_errors;
+  // The measured wheel travel of every kSimStep from t0 (odometry[i] is the pose after step 5 i): what the
+  // wheel encoders count, for the simulated CAN bus.
+  std::vector<WheelOdometry::Travel> wheel_steps;
 };
 
 Status check_drive_options(const DriveOptions& options);

@@ -1,0 +1,162 @@
+#include "drivers/sim/sim_can_bus.hpp"
+
+#include <linux/can/error.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <random>
+
+#include "drivers/can_odometry/can_channel.hpp"
+#include "drivers/can_odometry/can_error_frame.hpp"
+#include "drivers/common/health.hpp"
+
+namespace lineloc::drivers::sim {
+namespace {
+
+constexpr int kPollMs = 20;  // how often the thread looks at stop_ and the fault requests when idle
+
+int64_t seconds_to_ns(double s) { return static_cast<int64_t>(s * 1e9); }
+
+void sleep_ns(int64_t ns) {
+  if (ns <= 0) return;
+  timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+  nanosleep(&ts, nullptr);
+}
+
+Result<int> listen_seqpacket(const std::string& path) {
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  if (path.empty() || path.size() >= sizeof addr.sun_path) {
+    return Error{"simulated CAN bus: socket path '" + path + "' is empty or too long"};
+  }
+  std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
+  const int fd = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  if (fd < 0) return Error{"simulated CAN bus: socket: " + std::string(std::strerror(errno))};
+  ::unlink(path.c_str());  // a stale socket from a crashed run
+  if (bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0 || listen(fd, 2) < 0) {
+    const int err = errno;
+    ::close(fd);
+    return Error{"simulated CAN bus: " + path + ": " + std::strerror(err)};
+  }
+  return fd;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<SimCanBus>> SimCanBus::start(const SimCanBusOptions& options,
+                                                     std::unique_ptr<CanFrameSource> source) {
+  if (!source) return Error{"simulated CAN bus: no frame source"};
+  if (!(options.rate_hz >= 0)) return Error{"simulated CAN bus: the rate must be >= 0"};
+  if (!(options.drop_probability >= 0 && options.drop_probability <= 1)) {
+    return Error{"simulated CAN bus: the drop probability must be in [0, 1]"};
+  }
+  Result<int> fd = listen_seqpacket(options.socket_path);
+  if (!fd) return fd.error();
+  std::unique_ptr<SimCanBus> bus(new SimCanBus(options, std::move(source), *fd));
+  bus->thread_ = std::thread([b = bus.get()] { b->run(); });
+  return bus;
+}
+
+SimCanBus::SimCanBus(const SimCanBusOptions& options, std::unique_ptr<CanFrameSource> source, int listen_fd)
+    : options_(options), source_(std::move(source)), listen_fd_(listen_fd) {}
+
+void SimCanBus::stop() {
+  stop_.store(true);
+  if (thread_.joinable()) thread_.join();
+  if (listen_fd_ >= 0) {
+    ::close(listen_fd_);
+    ::unlink(options_.socket_path.c_str());
+    listen_fd_ = -1;
+  }
+}
+
+void SimCanBus::inject_error_frame(uint32_t error_class, uint8_t controller_detail) {
+  pending_error_.store((uint64_t{error_class} << 8) | controller_detail);
+}
+void SimCanBus::bus_off(double seconds) { bus_off_request_ns_.store(std::max<int64_t>(1, seconds_to_ns(seconds))); }
+void SimCanBus::silence(double seconds) { silence_until_ns_.store(monotonic_ns() + seconds_to_ns(seconds)); }
+void SimCanBus::hang_up() { hang_up_.store(true); }
+
+void SimCanBus::run() {
+  CanChannel client;
+  std::mt19937_64 rng(options_.seed);
+  std::bernoulli_distribution drop(options_.drop_probability);
+  const int64_t period_ns = options_.rate_hz > 0 ? static_cast<int64_t>(1e9 / options_.rate_hz) : 0;
+  int64_t next_emit_ns = 0;
+  int64_t bus_off_until_ns = 0;  // 0: the bus is on
+  can_frame frame{};
+  bool pending = false;  // `frame` was taken from the source but not yet sent (send timed out)
+
+  auto send_control = [&](const can_frame& f) {
+    if (client.send(f, kPollMs) == SendStatus::kSent) error_frames_.fetch_add(1, std::memory_order_relaxed);
+  };
+  while (!stop_.load(std::memory_order_relaxed)) {
+    if (!client.is_open()) {
+      pollfd p{listen_fd_, POLLIN, 0};
+      if (poll(&p, 1, kPollMs) <= 0) continue;
+      const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+      if (fd < 0) continue;
+      client.adopt(fd);
+      connections_.fetch_add(1, std::memory_order_relaxed);
+      next_emit_ns = monotonic_ns();
+      continue;
+    }
+    if (hang_up_.exchange(false)) {
+      client.close();
+      continue;
+    }
+    if (const uint64_t e = pending_error_.exchange(0); e != 0) {
+      send_control(make_error_frame(static_cast<uint32_t>(e >> 8), static_cast<uint8_t>(e & 0xFF)));
+    }
+    int64_t now = monotonic_ns();
+    if (const int64_t d = bus_off_request_ns_.exchange(0); d != 0) {
+      send_control(make_error_frame(CAN_ERR_BUSOFF));
+      bus_off_until_ns = now + d;
+    }
+    if (bus_off_until_ns != 0 && now >= bus_off_until_ns) {
+      send_control(make_error_frame(CAN_ERR_RESTARTED));
+      bus_off_until_ns = 0;
+    }
+    if (period_ns > 0) {
+      if (now < next_emit_ns) {
+        sleep_ns(std::min<int64_t>(next_emit_ns - now, kPollMs * 1'000'000LL));
+        continue;
+      }
+      // Keep the rate on average, but do not burst to catch up after a long stall.
+      next_emit_ns = std::max(next_emit_ns + period_ns, now - 10 * period_ns);
+    }
+    if (!pending) {
+      if (!source_->next(frame)) {
+        exhausted_.store(true, std::memory_order_relaxed);
+        sleep_ns(kPollMs * 1'000'000LL);
+        continue;
+      }
+      // The wheels turn on whether or not the frame makes it: a lost frame just is not sent.
+      if (bus_off_until_ns != 0 || now < silence_until_ns_.load(std::memory_order_relaxed) ||
+          (options_.drop_probability > 0 && drop(rng))) {
+        dropped_.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+    }
+    switch (client.send(frame, kPollMs)) {
+      case SendStatus::kSent:
+        pending = false;
+        sent_.fetch_add(1, std::memory_order_relaxed);
+        break;
+      case SendStatus::kTimeout:  // the client is not reading: keep the frame, look at stop_ again
+        pending = true;
+        break;
+      case SendStatus::kDown:
+        pending = false;
+        client.close();
+        break;
+    }
+  }
+}
+
+}  // namespace lineloc::drivers::sim
