@@ -16,5 +16,6 @@ void register_replay_command(CLI::App& app, CommandContext& ctx);  // replay
 void register_eval_command(CLI::App& app, CommandContext& ctx);    // eval
 void register_demo_command(CLI::App& app, CommandContext& ctx);    // demo (the README's main job)
 void register_suite_command(CLI::App& app, CommandContext& ctx);   // suite (acceptance over many sessions)
+void register_odom_command(CLI::App& app, CommandContext& ctx);    // odom (CAN wheel odometry)
 
 }  // namespace lineloc::tools

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   lineloc::tools::register_eval_command(app, ctx);
   lineloc::tools::register_demo_command(app, ctx);
   lineloc::tools::register_suite_command(app, ctx);
+  lineloc::tools::register_odom_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

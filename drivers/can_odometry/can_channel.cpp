@@ -97,6 +97,10 @@ ReceiveStatus CanChannel::read_one(can_frame& frame, int64_t& t_ns) {
     }
   }
   if (!stamped) t_ns = monotonic_ns();
+  // The realtime->monotonic shift is sampled per frame and jitters by a few ns (and a clock step moves it):
+  // never let a stamp go back in time, consumers difference them.
+  if (t_ns < last_stamp_ns_) t_ns = last_stamp_ns_;
+  last_stamp_ns_ = t_ns;
   return ReceiveStatus::kFrame;
 }
 
@@ -127,6 +131,41 @@ SendStatus CanChannel::send(const can_frame& frame, int timeout_ms) {
     }
   }
   return SendStatus::kTimeout;
+}
+
+std::size_t CanChannel::send_batch(const can_frame* frames, std::size_t count, int timeout_ms,
+                                   SendStatus& status) {
+  constexpr std::size_t kMax = 64;
+  status = SendStatus::kSent;
+  if (fd_ < 0) {
+    status = SendStatus::kDown;
+    return 0;
+  }
+  if (count > kMax) count = kMax;
+  iovec iov[kMax];
+  mmsghdr msgs[kMax];
+  for (std::size_t i = 0; i < count; ++i) {
+    iov[i] = {const_cast<can_frame*>(&frames[i]), sizeof(can_frame)};
+    msgs[i] = {};
+    msgs[i].msg_hdr.msg_iov = &iov[i];
+    msgs[i].msg_hdr.msg_iovlen = 1;
+  }
+  int n = sendmmsg(fd_, msgs, static_cast<unsigned>(count), MSG_DONTWAIT | MSG_NOSIGNAL);
+  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS)) {
+    pollfd p{fd_, POLLOUT, 0};
+    if (poll(&p, 1, timeout_ms) <= 0) {
+      status = SendStatus::kTimeout;
+      return 0;
+    }
+    n = sendmmsg(fd_, msgs, static_cast<unsigned>(count), MSG_DONTWAIT | MSG_NOSIGNAL);
+  }
+  if (n < 0) {
+    last_errno_ = errno;
+    status = is_link_loss(errno) ? SendStatus::kDown : SendStatus::kTimeout;
+    return 0;
+  }
+  if (static_cast<std::size_t>(n) < count) status = SendStatus::kTimeout;
+  return static_cast<std::size_t>(n);
 }
 
 }  // namespace lineloc::drivers

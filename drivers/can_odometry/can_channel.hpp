@@ -44,6 +44,9 @@ class CanChannel {
   ReceiveStatus receive(can_frame& frame, int64_t& t_ns, int timeout_ms);
   // Waits at most `timeout_ms` for room to send one frame.
   SendStatus send(const can_frame& frame, int timeout_ms);
+  // Sends up to `count` frames in one system call (sendmmsg), waiting at most `timeout_ms` for room;
+  // returns how many went out (sent < count: kTimeout or kDown in `status`).
+  std::size_t send_batch(const can_frame* frames, std::size_t count, int timeout_ms, SendStatus& status);
 
   // Frames the kernel dropped on this channel's sockets because we read too slowly (SO_RXQ_OVFL),
   // accumulated over reopenings.
@@ -59,6 +62,7 @@ class CanChannel {
   int last_errno_ = 0;
   uint32_t last_overflow_ = 0;  // the kernel's counter on the current socket
   uint64_t kernel_drops_ = 0;
+  int64_t last_stamp_ns_ = 0;
   // Room for SO_TIMESTAMP and SO_RXQ_OVFL control messages, kept here so that receiving never allocates.
   alignas(cmsghdr) unsigned char control_[CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(uint32_t))];
 };

@@ -89,8 +89,12 @@ void SimCanBus::run() {
   const int64_t period_ns = options_.rate_hz > 0 ? static_cast<int64_t>(1e9 / options_.rate_hz) : 0;
   int64_t next_emit_ns = 0;
   int64_t bus_off_until_ns = 0;  // 0: the bus is on
-  can_frame frame{};
-  bool pending = false;  // `frame` was taken from the source but not yet sent (send timed out)
+  // Frames taken from the source but not yet sent (a send timed out, or a batch went out in part). At a
+  // configured rate one frame at a time; unpaced, batches go out in one system call each.
+  constexpr std::size_t kBatch = 32;
+  can_frame batch[kBatch];
+  std::size_t batch_size = 0, batch_sent = 0;
+  const std::size_t refill = period_ns > 0 ? 1 : kBatch;
 
   auto send_control = [&](const can_frame& f) {
     if (client.send(f, kPollMs) == SendStatus::kSent) error_frames_.fetch_add(1, std::memory_order_relaxed);
@@ -130,31 +134,35 @@ void SimCanBus::run() {
       // Keep the rate on average, but do not burst to catch up after a long stall.
       next_emit_ns = std::max(next_emit_ns + period_ns, now - 10 * period_ns);
     }
-    if (!pending) {
-      if (!source_->next(frame)) {
-        exhausted_.store(true, std::memory_order_relaxed);
-        sleep_ns(kPollMs * 1'000'000LL);
-        continue;
+    if (batch_sent == batch_size) {
+      batch_size = batch_sent = 0;
+      const int64_t silent_until = silence_until_ns_.load(std::memory_order_relaxed);
+      // At most `refill` source frames per pass, sent or lost, so pacing and fault requests stay live.
+      for (std::size_t taken = 0; taken < refill; ++taken) {
+        can_frame& frame = batch[batch_size];
+        if (!source_->next(frame)) {
+          exhausted_.store(true, std::memory_order_relaxed);
+          break;
+        }
+        // The wheels turn on whether or not the frame makes it: a lost frame just is not sent.
+        if (bus_off_until_ns != 0 || now < silent_until || (options_.drop_probability > 0 && drop(rng))) {
+          dropped_.fetch_add(1, std::memory_order_relaxed);
+          continue;
+        }
+        ++batch_size;
       }
-      // The wheels turn on whether or not the frame makes it: a lost frame just is not sent.
-      if (bus_off_until_ns != 0 || now < silence_until_ns_.load(std::memory_order_relaxed) ||
-          (options_.drop_probability > 0 && drop(rng))) {
-        dropped_.fetch_add(1, std::memory_order_relaxed);
+      if (batch_size == 0) {
+        if (exhausted_.load(std::memory_order_relaxed)) sleep_ns(kPollMs * 1'000'000LL);
         continue;
       }
     }
-    switch (client.send(frame, kPollMs)) {
-      case SendStatus::kSent:
-        pending = false;
-        sent_.fetch_add(1, std::memory_order_relaxed);
-        break;
-      case SendStatus::kTimeout:  // the client is not reading: keep the frame, look at stop_ again
-        pending = true;
-        break;
-      case SendStatus::kDown:
-        pending = false;
-        client.close();
-        break;
+    SendStatus status = SendStatus::kSent;
+    const std::size_t n = client.send_batch(batch + batch_sent, batch_size - batch_sent, kPollMs, status);
+    batch_sent += n;
+    sent_.fetch_add(n, std::memory_order_relaxed);
+    if (status == SendStatus::kDown) {  // the client is gone: what it did not get is lost with it
+      batch_size = batch_sent = 0;
+      client.close();
     }
   }
 }

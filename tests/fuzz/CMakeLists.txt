@@ -10,3 +10,6 @@ function(lineloc_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE Eigen3::Eigen)
 endfunction()
+
+lineloc_add_fuzzer(can_decoder_fuzz drivers/can_odometry/can_frame_layout.cpp drivers/can_odometry/can_error_frame.cpp
+                   drivers/can_odometry/tick_integrator.cpp core/geometry/arc_odometry.cpp)
