@@ -88,7 +88,8 @@ int run_odom(const OdomArgs& args) {
 
   drivers::OdometryQueue queue;
   drivers::CanOdometryDriver driver;
-  if (Status s = driver.configure(config, [&queue](const drivers::OdometryIncrement& i) { return queue.push(i); });
+  if (Status s =
+          driver.configure(config, [&queue](const drivers::OdometryIncrement& i) { return queue.push(i); });
       !s) {
     return fail(kBadInput, s.error().message);
   }

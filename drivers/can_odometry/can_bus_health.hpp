@@ -21,7 +21,9 @@ struct CanBusCounters {
 class CanBusHealth {
  public:
   CanBusHealth() = default;
-  CanBusHealth(int64_t data_timeout_ns, int64_t controller_hold_ns) { set_limits(data_timeout_ns, controller_hold_ns); }
+  CanBusHealth(int64_t data_timeout_ns, int64_t controller_hold_ns) {
+    set_limits(data_timeout_ns, controller_hold_ns);
+  }
 
   void set_limits(int64_t data_timeout_ns, int64_t controller_hold_ns) {
     data_timeout_ns_.store(data_timeout_ns, std::memory_order_relaxed);

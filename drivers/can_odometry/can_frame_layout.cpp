@@ -7,7 +7,8 @@ namespace {
 
 Status check_field(const char* name, const CounterField& f) {
   const std::string key = std::string("odometry.can.") + name;
-  if (f.bytes < 1 || f.bytes > 4) return Error{key + ".bytes: must be 1..4 (got " + std::to_string(f.bytes) + ")"};
+  if (f.bytes < 1 || f.bytes > 4)
+    return Error{key + ".bytes: must be 1..4 (got " + std::to_string(f.bytes) + ")"};
   if (f.offset < 0 || f.offset + f.bytes > CAN_MAX_DLEN) {
     return Error{key + ".offset: the field (bytes " + std::to_string(f.offset) + ".." +
                  std::to_string(f.offset + f.bytes - 1) + ") must lie within the 8-byte payload"};
@@ -44,7 +45,8 @@ Status check_layout(const CanFrameLayout& layout) {
     return Error{"odometry.can.frame_id: must not carry the RTR or error flag"};
   }
   if ((id & CAN_EFF_FLAG) == 0 && id > CAN_SFF_MASK) {
-    return Error{"odometry.can.frame_id: a standard id is 11 bits (<= 0x7FF); extended ids are 0x80000000 | id"};
+    return Error{
+        "odometry.can.frame_id: a standard id is 11 bits (<= 0x7FF); extended ids are 0x80000000 | id"};
   }
   if (Status s = check_field("left", layout.left); !s) return s;
   return check_field("right", layout.right);
@@ -94,7 +96,8 @@ can_frame encode_ticks(const CanFrameLayout& layout, int64_t left, int64_t right
 
 int64_t counter_delta(int64_t previous, int64_t current, const CounterField& field) {
   const int bits = 8 * field.bytes;
-  const uint64_t diff = (static_cast<uint64_t>(current) - static_cast<uint64_t>(previous)) & width_mask(field.bytes);
+  const uint64_t diff =
+      (static_cast<uint64_t>(current) - static_cast<uint64_t>(previous)) & width_mask(field.bytes);
   const uint64_t half = uint64_t{1} << (bits - 1);
   return diff >= half ? static_cast<int64_t>(diff) - static_cast<int64_t>(uint64_t{1} << bits)
                       : static_cast<int64_t>(diff);

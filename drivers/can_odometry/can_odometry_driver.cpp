@@ -8,7 +8,7 @@
 namespace lineloc::drivers {
 namespace {
 
-constexpr int kBatch = 256;                        // frames per spin_once before returning
+constexpr int kBatch = 256;                           // frames per spin_once before returning
 constexpr int64_t kControllerHoldNs = 1'000'000'000;  // a controller problem degrades health this long
 
 int ms_until(int64_t from_ns, int64_t to_ns) {
@@ -52,7 +52,8 @@ Status CanOdometryDriver::start() {
 void CanOdometryDriver::stop() {
   channel_.close();
   bus_health_.on_link_down();
-  if (lifecycle() != Lifecycle::kUnconfigured) lifecycle_.store(Lifecycle::kStopped, std::memory_order_relaxed);
+  if (lifecycle() != Lifecycle::kUnconfigured)
+    lifecycle_.store(Lifecycle::kStopped, std::memory_order_relaxed);
 }
 
 int CanOdometryDriver::spin_once(int timeout_ms) {

@@ -25,7 +25,8 @@ LineMap block_town();
 class RouteTickSource : public CanFrameSource {
  public:
   // Frame 0 carries the counters at the start (`start_left`, `start_right`, so tests can start near a wrap);
-  // frame k those after step k. Counts are rounded from the cumulative travel, so no rounding error builds up.
+  // frame k those after step k. Counts are rounded from the cumulative travel, so no rounding error builds
+  // up.
   RouteTickSource(const lineloc::sim::DrivenRun& run, const CanOdometryConfig& config, int64_t start_left = 0,
                   int64_t start_right = 0);
   bool next(can_frame& frame) override;
@@ -35,7 +36,7 @@ class RouteTickSource : public CanFrameSource {
   CanFrameLayout layout_;
   double tpm_left_, tpm_right_;
   int64_t start_left_, start_right_;
-  std::size_t index_ = 0;  // frames sent so far
+  std::size_t index_ = 0;        // frames sent so far
   double left_ = 0, right_ = 0;  // cumulative travel, metres
 };
 

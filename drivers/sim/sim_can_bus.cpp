@@ -49,7 +49,7 @@ Result<int> listen_seqpacket(const std::string& path) {
 }  // namespace
 
 Result<std::unique_ptr<SimCanBus>> SimCanBus::start(const SimCanBusOptions& options,
-                                                     std::unique_ptr<CanFrameSource> source) {
+                                                    std::unique_ptr<CanFrameSource> source) {
   if (!source) return Error{"simulated CAN bus: no frame source"};
   if (!(options.rate_hz >= 0)) return Error{"simulated CAN bus: the rate must be >= 0"};
   if (!(options.drop_probability >= 0 && options.drop_probability <= 1)) {
@@ -78,7 +78,9 @@ void SimCanBus::stop() {
 void SimCanBus::inject_error_frame(uint32_t error_class, uint8_t controller_detail) {
   pending_error_.store((uint64_t{error_class} << 8) | controller_detail);
 }
-void SimCanBus::bus_off(double seconds) { bus_off_request_ns_.store(std::max<int64_t>(1, seconds_to_ns(seconds))); }
+void SimCanBus::bus_off(double seconds) {
+  bus_off_request_ns_.store(std::max<int64_t>(1, seconds_to_ns(seconds)));
+}
 void SimCanBus::silence(double seconds) { silence_until_ns_.store(monotonic_ns() + seconds_to_ns(seconds)); }
 void SimCanBus::hang_up() { hang_up_.store(true); }
 

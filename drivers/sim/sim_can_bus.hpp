@@ -19,16 +19,16 @@
 namespace lineloc::drivers::sim {
 
 struct SimCanBusOptions {
-  std::string socket_path;       // created (a stale socket file is replaced) and removed on stop
-  double rate_hz = 100.0;        // frames per second; 0 = as fast as the client reads (no loss, backpressure)
-  double drop_probability = 0;   // each source frame is lost with this probability...
-  uint64_t seed = 1;             // ...drawn from this seed
+  std::string socket_path;      // created (a stale socket file is replaced) and removed on stop
+  double rate_hz = 100.0;       // frames per second; 0 = as fast as the client reads (no loss, backpressure)
+  double drop_probability = 0;  // each source frame is lost with this probability...
+  uint64_t seed = 1;            // ...drawn from this seed
 };
 
 class SimCanBus {
  public:
   static Result<std::unique_ptr<SimCanBus>> start(const SimCanBusOptions& options,
-                                                   std::unique_ptr<CanFrameSource> source);
+                                                  std::unique_ptr<CanFrameSource> source);
   SimCanBus(const SimCanBus&) = delete;
   SimCanBus& operator=(const SimCanBus&) = delete;
   ~SimCanBus() { stop(); }

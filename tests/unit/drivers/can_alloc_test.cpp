@@ -61,7 +61,13 @@ TEST(CanAllocation, SteadyStateReceiveLoopDoesNotAllocate) {
     }
   };
   // Warm up: connection, first reference frame.
-  ASSERT_TRUE(testing::spin_until(driver, [&] { drain(); return driver.counters().frames > 1000; }, 5.0));
+  ASSERT_TRUE(testing::spin_until(
+      driver,
+      [&] {
+        drain();
+        return driver.counters().frames > 1000;
+      },
+      5.0));
 
   // Frames, foreign ids, error frames, timeouts of poll(), the queue: all in the measured window.
   const uint64_t frames_before = driver.counters().frames;

@@ -62,7 +62,8 @@ TEST(CanCodec, EveryWidthAndOrder) {
   };
   for (const Case& c : cases) {
     TickCounts t;
-    ASSERT_EQ(decode_ticks(layout(c.width, c.order, c.is_signed), frame_of(0x181, bytes), t), DecodeStatus::kOk);
+    ASSERT_EQ(decode_ticks(layout(c.width, c.order, c.is_signed), frame_of(0x181, bytes), t),
+              DecodeStatus::kOk);
     EXPECT_EQ(t.left, c.left) << "width " << c.width;
     EXPECT_EQ(t.right, c.right) << "width " << c.width;
   }

@@ -29,19 +29,23 @@ class CanDriverHealth : public ::testing::Test {
     CanOdometryConfig config;
     config.interface = "unix:" + dir_.socket();
     config.timeout = 0.2;
-    ASSERT_TRUE(driver_.configure(config, [this](const OdometryIncrement& inc) {
-      left_ticks_ += inc.d_left_ticks;
-      ++increments_;
-      if (inc.d_left_ticks > 1) ++gaps_spanned_;
-      if (inc.d_left_ticks < 1 || inc.d_right_ticks != 3 * inc.d_left_ticks) ++inconsistent_;
-      return true;
-    }, ReconnectBackoff{20'000'000, 200'000'000}));
+    ASSERT_TRUE(driver_.configure(
+        config,
+        [this](const OdometryIncrement& inc) {
+          left_ticks_ += inc.d_left_ticks;
+          ++increments_;
+          if (inc.d_left_ticks > 1) ++gaps_spanned_;
+          if (inc.d_left_ticks < 1 || inc.d_right_ticks != 3 * inc.d_left_ticks) ++inconsistent_;
+          return true;
+        },
+        ReconnectBackoff{20'000'000, 200'000'000}));
     ASSERT_TRUE(driver_.start());
   }
   Health health() const { return driver_.health(monotonic_ns()); }
   bool flowing() {  // frames arrive and the driver says ok
     const uint64_t seen = increments_;
-    return spin_until(driver_, [&] { return increments_ > seen + 5 && health() == Health::kOk; }, 3.0);
+    return spin_until(
+        driver_, [&] { return increments_ > seen + 5 && health() == Health::kOk; }, 3.0);
   }
 
   testing::TempSocketDir dir_;
@@ -57,7 +61,8 @@ TEST_F(CanDriverHealth, ControllerProblemDegradesUntilItHolds) {
   start_bus(500, 0);
   ASSERT_TRUE(flowing());
   bus_->inject_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_PASSIVE);
-  ASSERT_TRUE(spin_until(driver_, [&] { return health() == Health::kDegraded; }, 2.0));
+  ASSERT_TRUE(spin_until(
+      driver_, [&] { return health() == Health::kDegraded; }, 2.0));
   EXPECT_EQ(driver_.bus_counters().controller_problems, 1u);
   bus_->inject_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_ACTIVE);  // back to error-active
   EXPECT_TRUE(flowing());
@@ -68,7 +73,8 @@ TEST_F(CanDriverHealth, BusOffIsDownAndTheRestartRecovers) {
   start_bus(500, 0);
   ASSERT_TRUE(flowing());
   bus_->bus_off(0.3);
-  ASSERT_TRUE(spin_until(driver_, [&] { return health() == Health::kDown; }, 2.0));
+  ASSERT_TRUE(spin_until(
+      driver_, [&] { return health() == Health::kDown; }, 2.0));
   EXPECT_EQ(driver_.bus_counters().bus_off, 1u);
   ASSERT_TRUE(flowing());
   EXPECT_EQ(driver_.bus_counters().restarts, 1u);
@@ -83,7 +89,8 @@ TEST_F(CanDriverHealth, SilenceDegradesAfterTheTimeout) {
   ASSERT_TRUE(flowing());
   bus_->silence(0.6);
   const int64_t silent_from = monotonic_ns();
-  ASSERT_TRUE(spin_until(driver_, [&] { return health() == Health::kDegraded; }, 2.0));
+  ASSERT_TRUE(spin_until(
+      driver_, [&] { return health() == Health::kDegraded; }, 2.0));
   EXPECT_GE(monotonic_ns() - silent_from, 150'000'000);  // not before the 0.2 s timeout (minus a frame)
   EXPECT_GT(driver_.counters().snapshot().last_data_age_s(monotonic_ns()), 0.19);
   EXPECT_TRUE(flowing());
@@ -93,7 +100,8 @@ TEST_F(CanDriverHealth, HangUpIsReconnectedWithBackoff) {
   start_bus(500, 0);
   ASSERT_TRUE(flowing());
   bus_->hang_up();
-  ASSERT_TRUE(spin_until(driver_, [&] { return health() == Health::kDown; }, 2.0));
+  ASSERT_TRUE(spin_until(
+      driver_, [&] { return health() == Health::kDown; }, 2.0));
   ASSERT_TRUE(flowing());
   EXPECT_EQ(driver_.counters().reconnects, 1u);
   EXPECT_EQ(bus_->connections(), 2u);
@@ -101,7 +109,8 @@ TEST_F(CanDriverHealth, HangUpIsReconnectedWithBackoff) {
 
 TEST_F(CanDriverHealth, DroppedFramesLoseNoTravel) {
   start_bus(0, 0.2, 10);  // 20% lost, and foreign ids in between
-  ASSERT_TRUE(spin_until(driver_, [&] { return increments_ >= 5000; }, 10.0));
+  ASSERT_TRUE(spin_until(
+      driver_, [&] { return increments_ >= 5000; }, 10.0));
   EXPECT_GT(bus_->frames_dropped(), 500u);
   // Frame k carries (k, 3k): an increment after lost frames spans them with the right travel on both wheels.
   EXPECT_GT(gaps_spanned_, 100u);

@@ -39,7 +39,9 @@ TEST(CanRoute, IntegratedPoseMatchesTheSimulatedRoute) {
   }));
   ASSERT_TRUE(driver.start());
   const std::size_t steps = run->wheel_steps.size();
-  ASSERT_TRUE(testing::spin_until(driver, [&] { return poses.size() == steps; }, 20.0)) << poses.size();
+  ASSERT_TRUE(testing::spin_until(
+      driver, [&] { return poses.size() == steps; }, 20.0))
+      << poses.size();
 
   // odometry[i] is the simulator's pose after step 5 i.
   double worst_xy = 0, worst_theta = 0;

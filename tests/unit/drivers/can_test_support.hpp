@@ -18,7 +18,8 @@ namespace lineloc::drivers::testing {
 // Every `foreign_every`-th frame (0 = never) is an unrelated id that the driver must ignore.
 class SequenceSource : public sim::CanFrameSource {
  public:
-  explicit SequenceSource(uint64_t count, uint64_t foreign_every = 0) : count_(count), foreign_every_(foreign_every) {}
+  explicit SequenceSource(uint64_t count, uint64_t foreign_every = 0)
+      : count_(count), foreign_every_(foreign_every) {}
   bool next(can_frame& frame) override {
     if (count_ != 0 && k_ >= count_) return false;
     if (foreign_every_ != 0 && ++emitted_ % foreign_every_ == 0) {

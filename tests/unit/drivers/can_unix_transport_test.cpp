@@ -40,7 +40,8 @@ TEST(CanUnixTransport, MillionFramesNoneLostOrReordered) {
   }));
   ASSERT_TRUE(driver.start());
   const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_TRUE(testing::spin_until(driver, [&] { return increments == kFrames - 1; }, 60.0))
+  ASSERT_TRUE(testing::spin_until(
+      driver, [&] { return increments == kFrames - 1; }, 60.0))
       << increments << " increments";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "[ measured ] " << kFrames << " frames over unix: in " << seconds << " s ("

@@ -25,7 +25,8 @@ std::string find_or_make_vcan() {
     const std::string name = e.path().filename().string();
     if (name.rfind("vcan", 0) == 0) return name;
   }
-  if (std::system("ip link add dev vcan_ll type vcan >/dev/null 2>&1 && ip link set up vcan_ll >/dev/null 2>&1") ==
+  if (std::system(
+          "ip link add dev vcan_ll type vcan >/dev/null 2>&1 && ip link set up vcan_ll >/dev/null 2>&1") ==
       0) {
     return "vcan_ll";
   }
@@ -53,7 +54,9 @@ TEST(CanVcan, FramesOverSocketCanWithKernelFilters) {
     ASSERT_EQ(sender.send(f, 100), SendStatus::kSent);
     driver.spin_once(0);
   }
-  EXPECT_TRUE(testing::spin_until(driver, [&] { return increments == 999; }, 5.0)) << increments;
+  EXPECT_TRUE(testing::spin_until(
+      driver, [&] { return increments == 999; }, 5.0))
+      << increments;
   EXPECT_EQ(bad, 0u);
   EXPECT_EQ(driver.counters().frames, 1000u);
 }
