@@ -3,8 +3,9 @@ include(GoogleTest)
 
 # One unit-test binary: every tests/unit/**/*_test.cpp.
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
+file(GLOB UNIT_SUPPORT_SOURCES CONFIGURE_DEPENDS unit/support/*.cpp)  # e.g. the one counting operator new
 if(UNIT_TEST_SOURCES)
-  add_executable(unit_tests ${UNIT_TEST_SOURCES})
+  add_executable(unit_tests ${UNIT_TEST_SOURCES} ${UNIT_SUPPORT_SOURCES})
   target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
   target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
                              LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -19,5 +19,6 @@ void register_suite_command(CLI::App& app, CommandContext& ctx);   // suite (acc
 void register_probe_command(CLI::App& app, CommandContext& ctx);   // probe (devices found on this machine)
 void register_camera_command(CLI::App& app, CommandContext& ctx);  // camera (grab frames through the decoder)
 void register_ptu_command(CLI::App& app, CommandContext& ctx);     // ptu (Biclops pan-tilt head)
+void register_odom_command(CLI::App& app, CommandContext& ctx);    // odom (CAN wheel odometry)
 
 }  // namespace lineloc::tools

@@ -13,3 +13,5 @@ endfunction()
 
 lineloc_add_fuzzer(biclops_reply_fuzz drivers/biclops/reply_parser.cpp drivers/biclops/packet.cpp
                    drivers/biclops/protocol.cpp)
+lineloc_add_fuzzer(can_decoder_fuzz drivers/can_odometry/can_frame_layout.cpp drivers/can_odometry/can_error_frame.cpp
+                   drivers/can_odometry/tick_integrator.cpp core/geometry/arc_odometry.cpp)

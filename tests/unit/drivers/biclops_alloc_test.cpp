@@ -1,44 +1,15 @@
-// The Biclops steady-state request loop (moves and readbacks after homing) does not allocate. A counting
-// global operator new, inert unless the current thread turned counting on: the unit tests are one binary,
-// and the simulator's thread may allocate as it likes.
+// The Biclops steady-state request loop (moves and readbacks after homing) does not allocate, counted by the
+// test binary's one counting operator new (tests/unit/support/allocation_counter.hpp), on this thread only:
+// the simulator's thread may allocate as it likes.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "tests/unit/drivers/biclops_sim_rig.hpp"
-
-namespace {
-thread_local bool t_counting = false;
-std::atomic<uint64_t> g_allocations{0};
-}  // namespace
-
-// noinline: inlined into a caller, GCC pairs malloc with the caller's delete and warns of a mismatch.
-[[gnu::noinline]] void* operator new(std::size_t n) {
-  if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t n) { return operator new(n); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/unit/support/allocation_counter.hpp"
 
 namespace lineloc::drivers::biclops {
 namespace {
 
-// Counts allocations made on this thread while alive.
-class AllocationScope {
- public:
-  AllocationScope() : start_(g_allocations.load()) { t_counting = true; }
-  ~AllocationScope() { t_counting = false; }
-  uint64_t count() const { return g_allocations.load() - start_; }
-
- private:
-  uint64_t start_;
-};
+using lineloc::testing::AllocationScope;
 
 TEST(BiclopsAllocation, TheCounterSeesAnAllocation) {
   AllocationScope scope;
@@ -46,7 +17,6 @@ TEST(BiclopsAllocation, TheCounterSeesAnAllocation) {
   void* p = ::operator new(16);
   const uint64_t n = scope.count();
   ::operator delete(p);
-  t_counting = false;
   EXPECT_EQ(n, 1u);
 }
 

@@ -1,5 +1,5 @@
-// The camera loop (next_frame, decode, release) allocates nothing once running. This file replaces the global
-// operator new/delete for the whole test binary, but they only count while `counting` is set, on this thread.
+// The camera loop (next_frame, decode, release) allocates nothing once running, counted by the test binary's
+// one counting operator new (tests/unit/support/allocation_counter.hpp), on this thread only.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,27 +10,7 @@
 #include "drivers/sim/sim_camera_source.hpp"
 #include "drivers/xb3/frame_recorder.hpp"
 #include "drivers/xb3/replay_camera_source.hpp"
-
-// GCC sees our delete's free() inlined against our new's malloc() and calls it a mismatch; it is not.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-namespace {
-thread_local bool counting = false;
-thread_local long allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return ::operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/unit/support/allocation_counter.hpp"
 
 namespace lineloc::drivers {
 namespace {
@@ -44,27 +24,25 @@ long allocations_in_loop(CameraSource& camera, int frames) {
   // Warm-up: the first decode sizes the planes.
   if (camera.next_frame(milliseconds(100), lease) != FrameStatus::kOk) return -1;
   if (!deinterleave_frame(lease.frame().bytes, lease.frame().layout, planes).ok()) return -1;
-  allocations = 0;
-  counting = true;
+  lineloc::testing::AllocationScope scope;
   bool ok = true;
   for (int i = 0; i < frames && ok; ++i) {
     ok = camera.next_frame(milliseconds(100), lease) == FrameStatus::kOk &&
          deinterleave_frame(lease.frame().bytes, lease.frame().layout, planes).ok();
     lease.reset();
   }
-  counting = false;
-  return ok ? allocations : -1;
+  scope.stop();
+  return ok ? static_cast<long>(scope.count()) : -1;
 }
 
 TEST(Xb3SteadyState, CountingIsLiveInThisBinary) {
   // Guards the tests below against an operator new that is not ours (they would pass vacuously).
   // A direct call: unlike a new-expression the compiler may not elide it.
-  allocations = 0;
-  counting = true;
+  lineloc::testing::AllocationScope scope;
   void* p = ::operator new(16);
-  counting = false;
+  scope.stop();
   ::operator delete(p);
-  EXPECT_EQ(allocations, 1);
+  EXPECT_EQ(scope.count(), 1u);
 }
 
 TEST(Xb3SteadyState, SimCameraLoopDoesNotAllocate) {
