@@ -13,6 +13,8 @@ cv::Point to_pixel(const Vec2& p, const Vec2& origin, double inv_res) {
           static_cast<int>(std::floor((p.y() - origin.y()) * inv_res))};
 }
 
+bool is_inner_ring(const MapPolygon& poly) { return poly.id.find("/inner/") != std::string::npos; }
+
 }  // namespace
 
 Result<DistanceField> DistanceField::build(const LineMap& map, const DistanceFieldOptions& options) {
@@ -45,38 +47,33 @@ Result<DistanceField> DistanceField::build(const LineMap& map, const DistanceFie
   cv::Mat dist;
   cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   free_space.release();
+  cv::Mat inside(h, w, CV_8U, cv::Scalar(0));
+  std::vector<cv::Point> ring;
+  // Outer rings first, then inner rings (courtyards, ids ".../inner/N" from the importer) cleared again.
+  for (const bool inner_pass : {false, true}) {
+    for (const MapPolygon& poly : map.polygons) {
+      if (is_inner_ring(poly) != inner_pass) continue;
+      ring.clear();
+      for (const Vec2& p : poly.points) ring.push_back(to_pixel(p, f.origin_, f.inv_resolution_));
+      if (ring.size() >= 3) {
+        cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{ring}, cv::Scalar(inner_pass ? 0 : 1));
+      }
+    }
+  }
   const float to_steps = static_cast<float>(options.resolution / options.distance_step);
+  const float inside_px = static_cast<float>(options.inside_margin * f.inv_resolution_);
   f.cells_.resize(static_cast<size_t>(f.width_ * f.height_));
   for (int y = 0; y < h; ++y) {
     const float* row = dist.ptr<float>(y);
-    uint8_t* out = f.cells_.data() + static_cast<size_t>(y) * w;
-    for (int x = 0; x < w; ++x)
-      out[x] = static_cast<uint8_t>(std::min(255.0f, std::round(row[x] * to_steps)));
-  }
-
-  cv::Mat inside(h, w, CV_8U, cv::Scalar(0));
-  std::vector<cv::Point> ring;
-  for (const MapPolygon& poly : map.polygons) {
-    ring.clear();
-    for (const Vec2& p : poly.points) ring.push_back(to_pixel(p, f.origin_, f.inv_resolution_));
-    if (ring.size() >= 3) cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{ring}, cv::Scalar(1));
-  }
-  const float inside_px = static_cast<float>(options.inside_margin * f.inv_resolution_);
-  f.inside_.resize(f.cells_.size());
-  for (int y = 0; y < h; ++y) {
     const uint8_t* in = inside.ptr<uint8_t>(y);
-    const float* d = dist.ptr<float>(y);
-    uint8_t* out = f.inside_.data() + static_cast<size_t>(y) * w;
-    for (int x = 0; x < w; ++x) out[x] = (in[x] != 0 && d[x] > inside_px) ? 1 : 0;
+    uint8_t* out = f.cells_.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      const auto q =
+          static_cast<uint8_t>(std::min(static_cast<float>(kDistanceMask), std::round(row[x] * to_steps)));
+      out[x] = (in[x] != 0 && row[x] > inside_px) ? static_cast<uint8_t>(q | kInsideBit) : q;
+    }
   }
   return f;
-}
-
-bool DistanceField::deep_inside(double x, double y) const {
-  const long ix = static_cast<long>((x - origin_.x()) * inv_resolution_);
-  const long iy = static_cast<long>((y - origin_.y()) * inv_resolution_);
-  if (x < origin_.x() || y < origin_.y() || ix >= width_ || iy >= height_) return false;
-  return inside_[static_cast<size_t>(iy * width_ + ix)] != 0;
 }
 
 }  // namespace lineloc

@@ -1,6 +1,8 @@
 // A precomputed distance-to-nearest-wall field over the map, the lookup table behind the point-based
-// likelihood field and the global search. Distances are stored quantized (uint8) so that the whole campus
-// fits in a few tens of MB and a lookup is one byte load.
+// likelihood field and the global search. Each cell is one byte, so that the whole campus fits in a few tens
+// of MB and a lookup is one byte load: the low 7 bits are the quantized distance to the nearest wall, the
+// high bit says "deep inside a building" (a stereo point cannot lie there: the camera does not see through
+// walls, which is the likelihood's negative evidence; and the robot cannot stand there).
 #pragma once
 
 #include <cstdint>
@@ -14,7 +16,7 @@ namespace lineloc {
 
 struct DistanceFieldOptions {
   double resolution = 0.2;       // metres per cell
-  double distance_step = 0.05;   // metres per quantization step; 255 steps = the saturation distance
+  double distance_step = 0.1;    // metres per quantization step; 127 steps = the saturation distance
   double margin = 45.0;          // metres of field around the map's extent (points seen beyond the map)
   double inside_margin = 1.0;    // a cell is "deep inside" a building when inside and this far from walls
   long max_cells = 400'000'000;  // refuse maps whose field would exceed this many cells
@@ -24,17 +26,22 @@ class DistanceField {
  public:
   static Result<DistanceField> build(const LineMap& map, const DistanceFieldOptions& options);
 
-  // Quantized distance (0..255) at world point p; 255 outside the field.
+  static constexpr uint8_t kDistanceMask = 0x7F;           // quantized distance, saturating at 127 steps
+  static constexpr uint8_t kInsideBit = 0x80;              // deep inside a building
+  static constexpr uint8_t kOutsideField = kDistanceMask;  // what a point beyond the field reads
+
+  // The cell byte at world point p (kOutsideField beyond the field).
   uint8_t quantized_at(double x, double y) const {
     const long ix = static_cast<long>((x - origin_.x()) * inv_resolution_);
     const long iy = static_cast<long>((y - origin_.y()) * inv_resolution_);
-    if (x < origin_.x() || y < origin_.y() || ix >= width_ || iy >= height_) return 255;
+    if (x < origin_.x() || y < origin_.y() || ix >= width_ || iy >= height_) return kOutsideField;
     return cells_[static_cast<size_t>(iy * width_ + ix)];
   }
-  double distance_at(double x, double y) const { return quantized_at(x, y) * options_.distance_step; }
-  // True when p lies inside a building polygon and farther than inside_margin from its walls: a place the
-  // robot cannot be (used as a prior on particle positions).
-  bool deep_inside(double x, double y) const;
+  double distance_at(double x, double y) const {
+    return (quantized_at(x, y) & kDistanceMask) * options_.distance_step;
+  }
+  // True when p lies inside a building polygon and farther than inside_margin from its walls.
+  bool deep_inside(double x, double y) const { return (quantized_at(x, y) & kInsideBit) != 0; }
 
   const uint8_t* cells() const { return cells_.data(); }
   long width() const { return width_; }
@@ -53,7 +60,6 @@ class DistanceField {
   long height_ = 0;
   Box2 map_extent_;
   std::vector<uint8_t> cells_;
-  std::vector<uint8_t> inside_;  // 1 where deep inside a building, same grid
 };
 
 }  // namespace lineloc

@@ -26,6 +26,7 @@ Status validate(const FieldLikelihoodOptions& o) {
   if (!(o.min_sigma > 0)) return Error{"likelihood.min_sigma must be positive"};
   if (!(o.map_sigma >= 0)) return Error{"likelihood.map_sigma must be >= 0"};
   if (!(o.floor > 0 && o.floor < 1)) return Error{"likelihood.floor must be in (0,1)"};
+  if (!(o.inside_penalty >= 0)) return Error{"likelihood.inside_penalty must be >= 0"};
   return ok_status();
 }
 
@@ -54,9 +55,10 @@ PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sig
       bin_slot[b] = static_cast<int>(p.lut.size());
       const double bs = bin_sigma(b);
       for (int q = 0; q < 256; ++q) {
-        const double d = q * field_.distance_step();
+        const double d = (q & DistanceField::kDistanceMask) * field_.distance_step();
         const double g = std::exp(-0.5 * d * d / (bs * bs));
-        p.lut.push_back(static_cast<float>(std::log(options_.floor + (1.0 - options_.floor) * g)));
+        const double inside = (q & DistanceField::kInsideBit) ? options_.inside_penalty : 0.0;
+        p.lut.push_back(static_cast<float>(std::log(options_.floor + (1.0 - options_.floor) * g) - inside));
       }
     }
     p.x.push_back(s.x);
@@ -86,7 +88,7 @@ double FieldLikelihood::score(const PreparedScan& scan, const Pose2& pose) const
     const float gy = py + sr * scan.x[i] + cr * scan.y[i];
     const long ix = static_cast<long>(gx), iy = static_cast<long>(gy);
     const bool inside = gx >= 0 && gy >= 0 && ix < w && iy < h;
-    const uint8_t q = inside ? cells[iy * w + ix] : uint8_t{255};
+    const uint8_t q = inside ? cells[iy * w + ix] : DistanceField::kOutsideField;
     acc += scan.weight[i] * lut[scan.lut_offset[i] + q];
   }
   return acc * scan.inv_total_weight;

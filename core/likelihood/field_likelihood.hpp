@@ -1,7 +1,8 @@
 // The point-based likelihood field (the default sensor model, DESIGN.md §4): each building sample is scored
 // by its distance to the nearest map wall under a Gaussian whose width grows with range like stereo depth
 // error, sigma = max(min_sigma, Z^2 sigma_d / (f B)) + map_sigma, mixed with a uniform floor so that trees,
-// missing buildings and map errors of a few metres cost a bounded amount instead of vetoing a pose.
+// missing buildings and map errors of a few metres cost a bounded amount instead of vetoing a pose; samples
+// deep inside a building cost a bounded penalty more (the camera does not see through walls).
 // A scan's score for a pose is the weight-averaged log-likelihood per sample (see MclOptions::evidence for
 // how that becomes a particle weight).
 #pragma once
@@ -24,6 +25,11 @@ struct FieldLikelihoodOptions {
   double min_sigma = 0.3;  // metres: floor of the range error
   double map_sigma = 0.3;  // metres added for map drawing error
   double floor = 0.05;     // uniform mixture weight: the likelihood of a sample that matches no wall
+  // Negative evidence: a sample that lands deep inside a building (DistanceField::deep_inside) costs this
+  // many nats more than the floor. The camera does not see through walls, so a pose that puts the scan's
+  // points inside buildings is wrong, whatever walls its other points happen to touch. Bounded, because a
+  // badly drawn building can put a true wall a couple of metres inside the drawn one.
+  double inside_penalty = 3.0;
 };
 
 Status validate(const FieldLikelihoodOptions& options);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/likelihood/shape_weighting.hpp"
+
 namespace lineloc {
 
 Status validate(const ScanSampleOptions& o) {
@@ -15,7 +17,7 @@ Status validate(const ScanSampleOptions& o) {
   if (o.max_samples < 10) return Error{"scan_samples: max_samples must be at least 10"};
   if (!(o.min_building >= 0 && o.min_building <= 1))
     return Error{"scan_samples: min_building must be in [0,1]"};
-  return ok_status();
+  return validate(o.shape);
 }
 
 ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& o) {
@@ -62,6 +64,8 @@ ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& o) 
     s.range = std::hypot(s.x, s.y);
     all.push_back(s);
   }
+  // Before the stride, so that every neighbourhood is seen at full density.
+  apply_shape_weights(all, o.shape);
   if (static_cast<int>(all.size()) > o.max_samples) {
     // Sort by azimuth first so the stride keeps an even angular coverage.
     std::sort(all.begin(), all.end(), [](const ScanSample& a, const ScanSample& b) {

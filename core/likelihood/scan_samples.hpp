@@ -12,15 +12,24 @@
 
 namespace lineloc {
 
+struct ShapeWeightOptions {
+  double radius = 1.0;                 // metres: neighbourhood of each sample; 0 disables the weighting
+  double wall_thickness = 0.1;         // metres: spread across a near wall (voxel size, facade relief)
+  double range_noise_per_m2 = 0.0011;  // metres per metre^2 of range: XB3 depth error at 0.25 px disparity
+  double tolerance = 0.15;             // metres of excess thickness at which the weight falls to exp(-1/2)
+  int min_neighbours = 4;              // fewer neighbours than this: an isolated sample, weight unchanged
+};
+
 struct ScanSampleOptions {
   double min_height = 0.5;     // metres above the base frame's ground; below is ground
   double max_height = 40.0;    // metres; above is noise / overhangs
   double min_range = 1.0;      // metres (horizontal); closer points are the robot itself or noise
   double max_range = 40.0;     // metres (horizontal)
   double voxel = 0.25;         // metres; 2D merge cell
-  double min_building = 0.05;  // samples whose mean building probability is below this are dropped
+  double min_building = 0.5;   // samples the classifier calls more likely not building are dropped
   int max_samples = 1500;      // keep at most this many (deterministic stride over the voxel order)
   bool use_building = true;    // false: every point counts as building (the paper's "no classifier" ablation)
+  ShapeWeightOptions shape;    // walls are lines, crowns are blobs (shape_weighting.hpp)
 };
 
 struct ScanSample {

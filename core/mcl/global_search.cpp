@@ -90,7 +90,7 @@ std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const Sc
           const float gx = px + rx[i], gy = py + ry[i];
           const long ix = static_cast<long>(gx), iy = static_cast<long>(gy);
           const bool inside = gx >= 0 && gy >= 0 && ix < w && iy < h;
-          const uint8_t q = inside ? cells[iy * w + ix] : uint8_t{255};
+          const uint8_t q = inside ? cells[iy * w + ix] : DistanceField::kOutsideField;
           acc += prepared.weight[i] * prepared.lut[prepared.lut_offset[i] + q];
         }
         out[p] = acc * static_cast<float>(prepared.inv_total_weight);

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <string_view>
 #include <variant>
 
 namespace lineloc {
@@ -43,6 +44,11 @@ Status read_scalar(const YAML::Node& n, const Target& t, const std::string& path
   return ok_status();
 }
 
+constexpr std::string_view kRoot = "localization";
+
+// "localization.samples.shape" -> "samples.shape"
+std::string relative(const std::string& key_path) { return key_path.substr(kRoot.size() + 1); }
+
 Status read_section(const YAML::Node& node, const Table& table, const std::map<std::string, Table>& sections,
                     const std::string& path, const std::string& source) {
   if (!node.IsMap()) return Error{where(source, node) + ": " + path + ": expected a mapping"};
@@ -51,8 +57,9 @@ Status read_section(const YAML::Node& node, const Table& table, const std::map<s
     const std::string key_path = path + "." + key;
     if (auto it = table.find(key); it != table.end()) {
       if (Status s = read_scalar(kv.second, it->second, key_path, source); !s.ok()) return s;
-    } else if (auto sit = sections.find(key); sit != sections.end()) {
-      if (Status s = read_section(kv.second, sit->second, {}, key_path, source); !s.ok()) return s;
+    } else if (auto sit = sections.find(relative(key_path)); sit != sections.end()) {
+      // Sections nest by their dotted path ("samples.shape" is the "shape" mapping inside "samples").
+      if (Status s = read_section(kv.second, sit->second, sections, key_path, source); !s.ok()) return s;
     } else {
       return Error{where(source, kv.first) + ": " + key_path + ": unknown key"};
     }
@@ -87,7 +94,8 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"baseline_m", &o.likelihood.baseline_m},
         {"min_sigma", &o.likelihood.min_sigma},
         {"map_sigma", &o.likelihood.map_sigma},
-        {"floor", &o.likelihood.floor}}},
+        {"floor", &o.likelihood.floor},
+        {"inside_penalty", &o.likelihood.inside_penalty}}},
       {"samples",
        {{"min_height", &o.samples.min_height},
         {"max_height", &o.samples.max_height},
@@ -97,6 +105,12 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"min_building", &o.samples.min_building},
         {"max_samples", &o.samples.max_samples},
         {"use_building", &o.samples.use_building}}},
+      {"samples.shape",
+       {{"radius", &o.samples.shape.radius},
+        {"wall_thickness", &o.samples.shape.wall_thickness},
+        {"range_noise_per_m2", &o.samples.shape.range_noise_per_m2},
+        {"tolerance", &o.samples.shape.tolerance},
+        {"min_neighbours", &o.samples.shape.min_neighbours}}},
       {"motion",
        {{"x_per_metre", &o.motion.x_per_metre},
         {"y_per_metre", &o.motion.y_per_metre},
@@ -142,7 +156,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
       {"local_search", search_table(o.local_search)},
       {"global_search", search_table(o.global_search)},
   };
-  if (Status s = read_section(node, top, sections, "localization", source); !s.ok()) return s.error();
+  if (Status s = read_section(node, top, sections, std::string(kRoot), source); !s.ok()) return s.error();
   if (Status s = validate(o); !s.ok()) return Error{source + ": " + s.error().message};
   return o;
 }

@@ -18,7 +18,40 @@ TEST(DistanceField, MeasuresDistanceToNearestWallAndInsides) {
   EXPECT_TRUE(f->deep_inside(5.0, 5.0));
   EXPECT_FALSE(f->deep_inside(-5.0, 5.0));
   EXPECT_FALSE(f->deep_inside(0.5, 5.0));  // inside but within inside_margin of a wall
-  EXPECT_EQ(f->quantized_at(1e6, 1e6), 255);
+  EXPECT_EQ(f->quantized_at(1e6, 1e6), DistanceField::kOutsideField);
+  EXPECT_FALSE(f->deep_inside(1e6, 1e6));
+}
+
+TEST(DistanceField, CourtyardsOfInnerRingsAreNotInside) {
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {30, 0}, {30, 30}, {0, 30}}, 10.0, "way/1"});
+  map.polygons.push_back({{{10, 10}, {20, 10}, {20, 20}, {10, 20}}, 10.0, "way/1/inner/0"});
+  auto f = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(f.ok());
+  EXPECT_TRUE(f->deep_inside(5.0, 5.0));
+  EXPECT_FALSE(f->deep_inside(15.0, 15.0));
+}
+
+TEST(FieldLikelihood, SamplesDeepInsideABuildingCostThePenalty) {
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, 10.0, ""});
+  auto field = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(field.ok());
+  FieldLikelihoodOptions o;
+  FieldLikelihood lik(*field, o);
+  ScanSamples one;
+  one.samples.push_back({5.0f, 0.0f, 1.0f, 5.0f});  // 5 m ahead of the robot
+  one.total_weight = 1;
+  const PreparedScan scan = lik.prepare(one);
+  // Both put the sample 5 m from the nearest wall: once in the street, once inside the building.
+  const double outside = lik.score(scan, Pose2{5.0, -5.0, -M_PI / 2});
+  const double inside = lik.score(scan, Pose2{5.0, 0.0, M_PI / 2});
+  EXPECT_NEAR(outside - inside, o.inside_penalty, 0.05);
+  o.inside_penalty = 0;
+  FieldLikelihood plain(*field, o);
+  const PreparedScan plain_scan = plain.prepare(one);
+  EXPECT_NEAR(plain.score(plain_scan, Pose2{5.0, -5.0, -M_PI / 2}),
+              plain.score(plain_scan, Pose2{5.0, 0.0, M_PI / 2}), 0.05);
 }
 
 TEST(DistanceField, RejectsEmptyAndHugeMaps) {
