@@ -67,14 +67,14 @@ int run(const ReplayArgs& args) {
           err = b;
         }
       }
-      std::fprintf(stderr,
-                   "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f gain %.2f cov "
-                   "%.3f/%.3f particles %d "
-                   "modes %zu %s%s\n",
-                   step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share,
-                   r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
-                   r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching",
-                   err.c_str());
+      std::fprintf(
+          stderr,
+          "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f wall %.0f gain %.2f "
+          "cov %.3f/%.3f particles %d "
+          "modes %zu %s%s\n",
+          step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share, r.visible_wall,
+          r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
+          r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
     }
     if (args.render_dir.empty() || !render_error.empty()) return;
     ScanFigureInput fig;

@@ -335,7 +335,10 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + rec.alpha_slow * (w_avg - w_slow_);
     w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
     report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
-    if (report.inject_share >= rec.min_inject || !challengers_.poses.empty()) {
+    const bool wanted = report.inject_share >= rec.min_inject || !challengers_.poses.empty();
+    if (wanted) report.visible_wall = model_->visible_wall_metres(estimate().pose.translation());
+    if (wanted && report.visible_wall < rec.min_visible_wall) challengers_ = ParticleSet{};
+    if (wanted && report.visible_wall >= rec.min_visible_wall) {
       recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject), report);
       if (report.injected > 0) {
         score(samples, particles_, ll);

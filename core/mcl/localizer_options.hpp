@@ -56,9 +56,13 @@ struct RecoveryOptions {
   // this much.
   double min_gain = 0.5;
   double min_coverage_gain = 0.0;  // ...and confirm its visible walls at least this much better
-  int inject_centres = 20;         // injected particles are spread around at most this many confirmed places
-  int challengers = 200;           // at most this many nominated places carried to the next scan
-  int challenger_jitter = 8;       // jittered copies of each scored at the confirming scan (odometry error)
+  // A poor fit is evidence of a kidnap only where the map says what should have been seen: where the tracked
+  // estimate sees less than this many metres of wall (open ground, a missing building), a scan of trees
+  // fits nothing anywhere nearby and recovery would only trade the track for a random far place.
+  double min_visible_wall = 15.0;
+  int inject_centres = 20;    // injected particles are spread around at most this many confirmed places
+  int challengers = 200;      // at most this many nominated places carried to the next scan
+  int challenger_jitter = 8;  // jittered copies of each scored at the confirming scan (odometry error)
 };
 
 struct LocalizerOptions {

@@ -144,6 +144,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"inject_log_penalty", &o.recovery.inject_log_penalty},
         {"min_gain", &o.recovery.min_gain},
         {"min_coverage_gain", &o.recovery.min_coverage_gain},
+        {"min_visible_wall", &o.recovery.min_visible_wall},
         {"challengers", &o.recovery.challengers},
         {"inject_centres", &o.recovery.inject_centres},
         {"challenger_jitter", &o.recovery.challenger_jitter}}},

@@ -31,15 +31,24 @@ void SensorModelImpl::prepare(const OmniScan& scan, const ScanSamples& samples) 
   coverage_grid_ready_ = false;
 }
 
+bool SensorModelImpl::ensure_coverage_model() {
+  if (coverage_) return true;
+  auto paper = PaperLikelihood::create(walls_, paper_options_);
+  if (!paper.ok()) return false;  // options were validated at create(); nothing to check against otherwise
+  coverage_ = std::move(paper.value());
+  return true;
+}
+
+double SensorModelImpl::visible_wall_metres(const Vec2& p) {
+  if (!ensure_coverage_model()) return 0.0;
+  return static_cast<double>(coverage_->samples_at(p).x.size()) * paper_options_.sample_spacing;
+}
+
 void SensorModelImpl::coverage_all(std::span<const Pose2> poses, std::span<double> out,
                                    const Executor& executor) {
-  if (!coverage_) {
-    auto paper = PaperLikelihood::create(walls_, paper_options_);
-    if (!paper.ok()) {  // options were validated at create(); nothing to check against otherwise
-      std::fill(out.begin(), out.end(), 0.0);
-      return;
-    }
-    coverage_ = std::move(paper.value());
+  if (!ensure_coverage_model()) {
+    std::fill(out.begin(), out.end(), 0.0);
+    return;
   }
   if (!coverage_grid_ready_ && scan_) {
     coverage_->set_grid(paper_ ? paper_->grid() : LocalGrid::build(*scan_, grid_options_));

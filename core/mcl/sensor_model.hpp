@@ -26,6 +26,9 @@ class SensorModelImpl {
   // mean along the visible lines, in grid units). Negative evidence for recovery: a far place that fits
   // the points but whose own nearby walls returned nothing scores low. Built on first use.
   void coverage_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
+  // Metres of map wall visible from p within the paper model's range: how much a scan taken there can
+  // confirm or contradict.
+  double visible_wall_metres(const Vec2& p);
 
   const DistanceField& field() const { return *field_; }
   const FieldLikelihood& likelihood() const { return *likelihood_; }
@@ -34,6 +37,7 @@ class SensorModelImpl {
 
  private:
   SensorModelImpl() = default;
+  bool ensure_coverage_model();
   SensorModel model_ = SensorModel::kLikelihoodField;
   std::unique_ptr<DistanceField> field_;
   std::unique_ptr<FieldLikelihood> likelihood_;
