@@ -6,6 +6,7 @@
 // injected Executor.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <random>
@@ -34,7 +35,7 @@ struct CorrectionReport {
   size_t challengers = 0;          // places nominated by this scan's search, to be confirmed at the next scan
   double coverage_tracked = 0;     // share of the estimate's visible walls the scan confirms (when tested)
   double coverage_challenger = 0;  // the best challenger's
-  double visible_wall = 0;         // metres of map wall the estimate sees, when recovery was considered
+  double visible_wall = std::nan("");  // metres of map wall the estimate sees (NaN: recovery not considered)
   Estimate estimate;
 };
 
