@@ -13,7 +13,9 @@ option(LINELOC_WERROR "Treat warnings as errors" OFF)
 set(LINELOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 option(LINELOC_BUILD_BENCH "Build Google Benchmark programs" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+add_compile_options(-Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+# -Wshadow=local is GCC's spelling; clang (the fuzz build) has no local-only variant, so it gets -Wshadow.
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> $<$<CXX_COMPILER_ID:Clang>:-Wshadow>)
 if(LINELOC_WERROR)
   add_compile_options(-Werror)
 endif()
