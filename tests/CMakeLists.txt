@@ -1,16 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The driver tests (tests/unit/drivers/, plus tests/unit/support/) compile once, into an object library that
+# two binaries link: unit_tests (every unit test, label unit) and driver_tests (only these, label drivers,
+# names prefixed "drivers."), which needs no tools/ and so is what the TSan build compiles (.ci/run).
+file(GLOB DRIVER_TEST_SOURCES CONFIGURE_DEPENDS unit/drivers/*_test.cpp)
+file(GLOB UNIT_SUPPORT_SOURCES CONFIGURE_DEPENDS unit/support/*.cpp)  # e.g. the one counting operator new
+add_library(driver_test_objects OBJECT ${DRIVER_TEST_SOURCES} ${UNIT_SUPPORT_SOURCES})
+target_link_libraries(driver_test_objects PUBLIC lineloc_drivers_sim lineloc_drivers GTest::gtest)
+add_executable(driver_tests $<TARGET_OBJECTS:driver_test_objects>)
+target_link_libraries(driver_tests PRIVATE lineloc_drivers_sim lineloc_drivers GTest::gtest GTest::gtest_main)
+gtest_discover_tests(driver_tests TEST_PREFIX "drivers." PROPERTIES LABELS drivers DISCOVERY_TIMEOUT 120)
+
 # One unit-test binary: every tests/unit/**/*_test.cpp.
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
-file(GLOB UNIT_SUPPORT_SOURCES CONFIGURE_DEPENDS unit/support/*.cpp)  # e.g. the one counting operator new
-if(UNIT_TEST_SOURCES)
-  add_executable(unit_tests ${UNIT_TEST_SOURCES} ${UNIT_SUPPORT_SOURCES})
-  target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
-  target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
-                             LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
-endif()
+list(REMOVE_ITEM UNIT_TEST_SOURCES ${DRIVER_TEST_SOURCES})  # they come from driver_test_objects
+add_executable(unit_tests ${UNIT_TEST_SOURCES} $<TARGET_OBJECTS:driver_test_objects>)
+target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+                           LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
 
 # CLI-level tests: shell scripts that drive the real `lineloc` binary (bad inputs, end-to-end runs).
 file(GLOB CLI_TEST_SCRIPTS CONFIGURE_DEPENDS cli/*.sh)

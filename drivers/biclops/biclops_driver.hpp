@@ -60,6 +60,16 @@ class BiclopsDriver {
   void cancel() {
     if (link_) link_->cancel();
   }
+  // Close and reopen the port now instead of waiting for a timeout: at the next request, or at once if the
+  // link is waiting out a reconnect backoff; counted in counters().reconnects (any thread, after configure();
+  // e.g. the USB hotplug monitor when the adapter arrives).
+  void request_reconnect() {
+    if (link_) link_->request_reconnect();
+  }
+  // Health reads kDown until a request succeeds again (any thread, after configure(); the adapter left).
+  void mark_down() {
+    if (link_) link_->mark_down();
+  }
 
   Result<HomingResult> home();
   // Moves both axes to `target` and returns the actual position after settling.

@@ -105,14 +105,31 @@ BiclopsLink::Attempt BiclopsLink::resync() {
   return result;
 }
 
+void BiclopsLink::backoff_sleep(double seconds) {
+  constexpr double kSliceS = 0.005;  // how soon a reconnect request or cancel() is noticed
+  const int64_t until = monotonic_ns() + static_cast<int64_t>(seconds * 1e9);
+  for (;;) {
+    if (reconnect_requested_.load(std::memory_order_acquire) || cancelled_.load()) return;
+    const int64_t left_ns = until - monotonic_ns();
+    if (left_ns <= 0) return;
+    sleep_for_s(std::min(kSliceS, static_cast<double>(left_ns) * 1e-9));
+  }
+}
+
 bool BiclopsLink::reconnect() {
   health_.store(Health::kDown);
   port_.close();
   const int64_t give_up = monotonic_ns() + static_cast<int64_t>(o_.reconnect_give_up_s * 1e9);
   double backoff = o_.reconnect_initial_s;
+  // A requested reconnect (the adapter reappeared) tries at once and restarts the backoff from its start.
+  bool now = reconnect_requested_.exchange(false, std::memory_order_acq_rel);
   while (!cancelled_.load() && monotonic_ns() < give_up) {
-    sleep_for_s(backoff);
-    backoff = std::min(backoff * 2, o_.reconnect_max_s);
+    if (!now) {
+      backoff_sleep(backoff);
+      now = reconnect_requested_.exchange(false, std::memory_order_acq_rel);
+    }
+    backoff = now ? o_.reconnect_initial_s : std::min(backoff * 2, o_.reconnect_max_s);
+    now = false;
     if (!port_.open(o_.port, o_.baud)) continue;
     if (resync() == Attempt::kOk) {
       counters_.reconnects.fetch_add(1, std::memory_order_relaxed);
@@ -142,7 +159,9 @@ Result<Reply> BiclopsLink::request(Axis axis, Opcode op, std::span<const uint16_
   // A hang-up is not the device's fault: reconnect and resend without using up a retry (but give up after a
   // few losses in one request, or when the device stays away longer than reconnect_give_up_s).
   auto recover_from_loss = [&] { return ++losses <= 3 && reconnect(); };
-  bool usable = port_.is_open() || recover_from_loss();
+  // A requested reconnect (hotplug) reopens even a port that looks fine: the fd may be a dead adapter's.
+  const bool requested = reconnect_requested_.load(std::memory_order_acquire);
+  bool usable = (port_.is_open() && !requested) || recover_from_loss();
   while (usable && !cancelled_.load()) {
     Reply reply;
     last = attempt(packet, reply_words, &reply);

@@ -1,8 +1,11 @@
 // Request/response over the serial port, per DESIGN.md §3: each command waits for its reply with a timeout;
 // a missing or broken reply is retried up to `max_retries` times, each retry after a resync (flush, send 0x00
 // until a byte comes back, then NoOp); a hang-up closes the port and reopens the same path with backoff
-// (health kDown meanwhile) and then resends. Thread context: one thread calls open/request/close; health(),
-// counters() and cancel() may be called from any thread. request() does not allocate unless it fails.
+// (health kDown meanwhile) and then resends. request_reconnect() (e.g. from the USB hotplug monitor when the
+// adapter reappears) makes the next request, or a reconnect already waiting out its backoff, close and reopen
+// at once instead of waiting for a timeout. Thread context: one thread calls open/request/close; health(),
+// counters(), cancel(), request_reconnect() and mark_down() may be called from any thread. request() does not
+// allocate unless it fails.
 // Counters: frames = valid replies, errors = failed attempts, retries = resends, drops = replies that never
 // came (timeouts), reconnects = reopenings after a hang-up.
 #pragma once
@@ -47,6 +50,11 @@ class BiclopsLink {
   Result<Reply> request(Axis axis, Opcode op, std::span<const uint16_t> words = {});
   // Makes a running request or reconnect give up soon (any thread).
   void cancel() { cancelled_.store(true); }
+  // Close and reopen the port now: at the start of the next request, or at once if a reconnect is waiting
+  // out its backoff (any thread). A successful reopening counts in counters().reconnects.
+  void request_reconnect() { reconnect_requested_.store(true, std::memory_order_release); }
+  // Reports kDown until the next request succeeds (any thread; e.g. the adapter's USB "left" event).
+  void mark_down() { health_.store(Health::kDown); }
 
   Health health() const { return health_.load(); }
   const DriverCounters& counters() const { return counters_; }
@@ -57,6 +65,8 @@ class BiclopsLink {
   Attempt attempt(const CommandPacket& packet, int reply_words, Reply* out);
   Attempt resync();
   bool reconnect();
+  // Sleeps up to `seconds`, returning early when a reconnect is requested or the link is cancelled.
+  void backoff_sleep(double seconds);
   void finish_request(bool retried, bool ok);
   int timeout_ms(double s) const;
 
@@ -64,6 +74,7 @@ class BiclopsLink {
   SerialPort port_;
   ReplyParser parser_;
   std::atomic<bool> cancelled_{false};
+  std::atomic<bool> reconnect_requested_{false};
   std::atomic<Health> health_{Health::kDown};
   std::atomic<int64_t> last_reconnect_ns_{0};
   uint32_t recent_retries_ = 0;  // one bit per recent request that needed a retry: degraded while any set

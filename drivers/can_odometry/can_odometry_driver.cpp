@@ -58,6 +58,14 @@ void CanOdometryDriver::stop() {
 
 int CanOdometryDriver::spin_once(int timeout_ms) {
   if (lifecycle() != Lifecycle::kRunning) return 0;
+  if (reconnect_requested_.exchange(false, std::memory_order_acq_rel)) {
+    if (channel_.is_open()) {
+      channel_.close();
+      bus_health_.on_link_down();
+    }
+    retry_delay_ns_ = backoff_.initial_ns;
+    next_retry_ns_ = 0;  // reopen below, now
+  }
   int delivered = 0;
   if (!channel_.is_open()) {
     const int64_t now = monotonic_ns();

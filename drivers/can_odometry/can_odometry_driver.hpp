@@ -5,8 +5,8 @@
 // Frames lost in between cost nothing: the counters are cumulative, so the next frame carries the travel.
 //
 // Thread context: configure/start/spin_once/stop on the driver's thread; health(), lifecycle(),
-// counters(), bus_counters() and health_json() from any thread. Never throws, never exits; the
-// steady-state path (spin_once with frames flowing) does not allocate.
+// counters(), bus_counters(), health_json() and request_reconnect() from any thread. Never throws, never
+// exits; the steady-state path (spin_once with frames flowing) does not allocate.
 #pragma once
 
 #include <atomic>
@@ -40,6 +40,10 @@ class CanOdometryDriver {
   // Waits at most `timeout_ms` for frames and processes those available (a bounded batch, so it returns
   // promptly under load); reconnects when it is time. Returns the number of increments delivered.
   int spin_once(int timeout_ms);
+  // Close and reopen the interface at the start of the next spin_once, skipping any reconnect backoff
+  // (any thread; e.g. the USB hotplug monitor when the USB-CAN adapter arrives or leaves). Noticed within
+  // one spin_once timeout; a successful reopening counts in counters().reconnects.
+  void request_reconnect() { reconnect_requested_.store(true, std::memory_order_release); }
 
   Lifecycle lifecycle() const { return lifecycle_.load(std::memory_order_relaxed); }
   Health health(int64_t now_ns) const;
@@ -64,6 +68,7 @@ class CanOdometryDriver {
   TickIntegrator integrator_{CanOdometryConfig{}};
   DriverCounters counters_;
   std::atomic<Lifecycle> lifecycle_{Lifecycle::kUnconfigured};
+  std::atomic<bool> reconnect_requested_{false};
   std::atomic<uint64_t> ignored_{0};  // other ids and remote frames (a unix: bus carries everything)
   uint64_t kernel_drops_seen_ = 0;
   int64_t retry_delay_ns_ = 0;

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The driver tests (the code that crosses threads: drivers, their simulators, the hotplug wiring) under
+# ThreadSanitizer: builds only driver_tests (no tools/) in build-tsan/ and runs its CTest tests (label
+# drivers). Any race report fails the test that raised it (halt_on_error), so the exit status says it all.
+# Kernels with more mmap randomization than this TSan runtime knows ("unexpected memory mapping") need ASLR
+# off: then the build (gtest discovery runs the binary) and the tests run under `setarch -R`.
+# Usage: scripts/tsan.sh [ctest args...]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build-tsan"
+export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1 second_deadlock_stack=1 history_size=4}"
+
+bash "$root/scripts/install-deps.sh"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINELOC_SANITIZE=thread \
+  -DLINELOC_WERROR=ON -DLINELOC_BUILD_BENCH=OFF >/dev/null
+
+# Does a TSan binary start here? Probe with a one-line program rather than the (not yet built) tests.
+run=()
+probe="$build/tsan_probe"
+echo 'int main() { return 0; }' | c++ -x c++ -fsanitize=thread -o "$probe" -
+if ! "$probe" >/dev/null 2>&1; then
+  if setarch "$(uname -m)" -R "$probe" >/dev/null 2>&1; then
+    echo "tsan: this kernel's ASLR breaks the TSan runtime; running with setarch -R (ASLR off)"
+    run=(setarch "$(uname -m)" -R)
+  else
+    echo "tsan: a TSan binary does not start here, even with setarch -R:" >&2
+    "$probe" || true
+    exit 1
+  fi
+fi
+
+"${run[@]}" ninja -C "$build" -j"$(nproc)" driver_tests
+"${run[@]}" ctest --test-dir "$build" -L drivers -j"$(nproc)" --output-on-failure "$@"
