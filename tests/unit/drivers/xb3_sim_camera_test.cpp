@@ -9,6 +9,21 @@ namespace {
 
 using std::chrono::milliseconds;
 
+// Under ThreadSanitizer every memory access is instrumented: rendering and decoding a 1280x960 frame runs
+// several times slower (3 to 4 frames/s measured on a loaded 2-core machine), so real-time rates are not
+// asserted there; the plain and ASan builds check them. TSan still watches the same threads and hand-offs.
+#if defined(__SANITIZE_THREAD__)
+constexpr bool kUnderTsan = true;
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+constexpr bool kUnderTsan = true;
+#else
+constexpr bool kUnderTsan = false;
+#endif
+#else
+constexpr bool kUnderTsan = false;
+#endif
+
 SimCameraOptions unpaced() {
   SimCameraOptions options;
   options.paced = false;
@@ -41,11 +56,12 @@ TEST(Xb3SimCamera, DeliversTheConfiguredRateThroughTheDecoder) {
   const double wall_s = static_cast<double>(monotonic_ns() - wall0) * 1e-9;
   const double achieved = frames / wall_s;
   RecordProperty("achieved_hz", std::to_string(achieved));
+  EXPECT_EQ(camera.stats().driver.frames.load(), static_cast<uint64_t>(frames));
+  if (kUnderTsan) GTEST_SKIP() << "rate not checked under TSan: " << achieved << " frames/s achieved";
   EXPECT_NEAR(achieved, 15.0, 1.5) << frames << " frames in " << wall_s << " s";
   EXPECT_NEAR((frames - 1) / (static_cast<double>(last - first) * 1e-9), 15.0,
               0.01);  // stamps one period apart
   EXPECT_EQ(camera.stats().driver.drops.load(), 0u);
-  EXPECT_EQ(camera.stats().driver.frames.load(), static_cast<uint64_t>(frames));
 }
 
 TEST(Xb3SimCamera, DecodedPlanesAreTheKnownScene) {
