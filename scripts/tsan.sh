@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The driver tests (the code that crosses threads: drivers, their simulators, the hotplug wiring) under
 # ThreadSanitizer: builds only driver_tests (no tools/) in build-tsan/ and runs its CTest tests (label
-# drivers). Any race report fails the test that raised it (halt_on_error), so the exit status says it all.
+# drivers). Any race report fails the test that raised it (halt_on_error) and the script; a failure without
+# one (a timing budget missed under instrumentation) is retried once.
 # Kernels with more mmap randomization than this TSan runtime knows ("unexpected memory mapping") need ASLR
 # off: then the build (gtest discovery runs the binary) and the tests run under `setarch -R`.
 # Usage: scripts/tsan.sh [ctest args...]
@@ -30,4 +31,14 @@ if ! "$probe" >/dev/null 2>&1; then
 fi
 
 "${run[@]}" ninja -C "$build" -j"$(nproc)" driver_tests
-"${run[@]}" ctest --test-dir "$build" -L drivers -j"$(nproc)" --output-on-failure "$@"
+log="$build/ctest-drivers.log"
+if ! "${run[@]}" ctest --test-dir "$build" -L drivers -j"$(nproc)" --output-on-failure "$@" 2>&1 | tee "$log"; then
+  # A race report fails for good. Other failures here are the simulators' real-time budgets missed under
+  # instrumentation (e.g. a Biclops homing that overruns to the limit switch): those get one more try.
+  if grep -q "WARNING: ThreadSanitizer" "$log"; then
+    echo "tsan: ThreadSanitizer reported a race (see above)" >&2
+    exit 1
+  fi
+  echo "tsan: failures without a race report; running the failed tests once more"
+  "${run[@]}" ctest --test-dir "$build" --rerun-failed --output-on-failure
+fi
