@@ -21,15 +21,15 @@ struct ShapeWeightOptions {
 };
 
 struct ScanSampleOptions {
-  double min_height = 0.5;     // metres above the base frame's ground; below is ground
-  double max_height = 40.0;    // metres; above is noise / overhangs
-  double min_range = 1.0;      // metres (horizontal); closer points are the robot itself or noise
-  double max_range = 40.0;     // metres (horizontal)
-  double voxel = 0.25;         // metres; 2D merge cell
-  double min_building = 0.5;   // samples the classifier calls more likely not building are dropped
-  int max_samples = 1500;      // keep at most this many (deterministic stride over the voxel order)
-  bool use_building = true;    // false: every point counts as building (the paper's "no classifier" ablation)
-  ShapeWeightOptions shape;    // walls are lines, crowns are blobs (shape_weighting.hpp)
+  double min_height = 0.5;    // metres above the base frame's ground; below is ground
+  double max_height = 40.0;   // metres; above is noise / overhangs
+  double min_range = 1.0;     // metres (horizontal); closer points are the robot itself or noise
+  double max_range = 40.0;    // metres (horizontal)
+  double voxel = 0.25;        // metres; 2D merge cell
+  double min_building = 0.5;  // samples the classifier calls more likely not building are dropped
+  int max_samples = 1500;     // keep at most this many (deterministic stride over the voxel order)
+  bool use_building = true;   // false: every point counts as building (the paper's "no classifier" ablation)
+  ShapeWeightOptions shape;   // walls are lines, crowns are blobs (shape_weighting.hpp)
 };
 
 struct ScanSample {
