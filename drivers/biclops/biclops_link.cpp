@@ -29,6 +29,7 @@ int BiclopsLink::timeout_ms(double s) const { return std::max(1, static_cast<int
 
 Status BiclopsLink::open() {
   cancelled_.store(false);
+  reconnect_requested_.store(false);  // a fresh open is the reconnect any earlier event asked for
   if (Status st = port_.open(o_.port, o_.baud); !st) return st;
   if (resync() != Attempt::kOk) {
     port_.close();

@@ -38,6 +38,7 @@ Status CanOdometryDriver::start() {
   if (lifecycle() == Lifecycle::kUnconfigured) return Error{"can odometry: start before configure"};
   if (lifecycle() == Lifecycle::kRunning) return ok_status();
   const uint32_t id = config_.layout.frame_id;
+  reconnect_requested_.store(false);  // a fresh open is the reconnect any earlier event asked for
   if (Status s = channel_.open(config_.interface, &id, 1); !s) {
     last_error_ = s.error().message;
     return s;
