@@ -38,6 +38,7 @@ Status CanOdometryDriver::start() {
   if (lifecycle() == Lifecycle::kUnconfigured) return Error{"can odometry: start before configure"};
   if (lifecycle() == Lifecycle::kRunning) return ok_status();
   const uint32_t id = config_.layout.frame_id;
+  reconnect_requested_.store(false);  // a fresh open is the reconnect any earlier event asked for
   if (Status s = channel_.open(config_.interface, &id, 1); !s) {
     last_error_ = s.error().message;
     return s;
@@ -58,6 +59,14 @@ void CanOdometryDriver::stop() {
 
 int CanOdometryDriver::spin_once(int timeout_ms) {
   if (lifecycle() != Lifecycle::kRunning) return 0;
+  if (reconnect_requested_.exchange(false, std::memory_order_acq_rel)) {
+    if (channel_.is_open()) {
+      channel_.close();
+      bus_health_.on_link_down();
+    }
+    retry_delay_ns_ = backoff_.initial_ns;
+    next_retry_ns_ = 0;  // reopen below, now
+  }
   int delivered = 0;
   if (!channel_.is_open()) {
     const int64_t now = monotonic_ns();
