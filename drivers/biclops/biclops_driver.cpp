@@ -129,7 +129,8 @@ Result<int32_t> BiclopsDriver::stable_counts(Axis axis) {
   return Error{"biclops: position readback does not settle"};
 }
 
-Result<std::array<uint16_t, kAxisCount>> BiclopsDriver::wait_events(uint16_t mask, uint16_t bits) {
+Result<std::array<uint16_t, kAxisCount>> BiclopsDriver::wait_events(uint16_t mask, uint16_t bits,
+                                                                    uint16_t despite) {
   std::array<uint16_t, kAxisCount> seen{};
   uint16_t pending = mask;
   const int64_t deadline = monotonic_ns() + static_cast<int64_t>(o_.motion_timeout_s * 1e9);
@@ -139,7 +140,7 @@ Result<std::array<uint16_t, kAxisCount>> BiclopsDriver::wait_events(uint16_t mas
       Result<Reply> r = req(a, Opcode::kGetEventStatus);
       if (!r) return r.error();
       seen[static_cast<int>(a)] = r->value16();
-      if (r->value16() & kFailureEvents) {
+      if ((r->value16() & kFailureEvents) && !(r->value16() & despite)) {
         char msg[96];
         std::snprintf(msg, sizeof msg, "biclops: %s axis stopped by a limit or motion error (events 0x%02x)",
                       a == Axis::kPan ? "pan" : "tilt", r->value16());

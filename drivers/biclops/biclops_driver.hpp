@@ -97,7 +97,10 @@ class BiclopsDriver {
   Result<int32_t> actual_counts(Axis axis);
   Result<int32_t> stable_counts(Axis axis);
   // Polls GetEventStatus on the axes in `mask` until each shows one of `bits`; returns the last status words.
-  Result<std::array<uint16_t, kAxisCount>> wait_events(uint16_t mask, uint16_t bits);
+  // Polls the axes in `mask` until each shows one of `bits`. A limit or motion error fails the wait unless
+  // the same event word also holds one of `despite` (homing: the edge was latched before the axis ran on into
+  // its limit while slow, retried replies kept the host from stopping it).
+  Result<std::array<uint16_t, kAxisCount>> wait_events(uint16_t mask, uint16_t bits, uint16_t despite = 0);
   Result<PanTilt> move_once(const std::array<int32_t, kAxisCount>& counts);
   Status move_axis_and_wait(Axis axis, int32_t counts);
   // Moves toward `toward_counts` with the capture armed; the latched count at the home edge.

@@ -53,7 +53,10 @@ Result<int32_t> BiclopsDriver::capture_edge(Axis axis, int32_t toward_counts) {
   if (Status st = set16(axis, Opcode::kResetEventStatus, clear); !st) return st.error();
   if (Status st = set32(axis, Opcode::kSetPosition, toward_counts); !st) return st.error();
   if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();
-  auto ev = wait_events(axis_mask(axis), event::kCaptureReceived | event::kMotionComplete);
+  // The target lies beyond the travel (the zero is unknown): once the edge is latched, running on into the
+  // limit switch is harmless, and the next move clears the limit event.
+  auto ev =
+      wait_events(axis_mask(axis), event::kCaptureReceived | event::kMotionComplete, event::kCaptureReceived);
   if (!ev) return ev.error();
   if (!((*ev)[static_cast<int>(axis)] & event::kCaptureReceived))
     return Error{"the home switch did not change state where it was expected"};
