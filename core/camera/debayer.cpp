@@ -39,12 +39,20 @@ void superpixel(const cv::Mat& mosaic, BayerTile tile, cv::Mat& bgr) {
   }
   cv::parallel_for_(cv::Range(0, bgr.rows), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
+      // Row pointer of each colour sample, already offset to its column in the tile, so the inner loop
+      // is four strided loads and a store.
       const uint8_t* tile_rows[2] = {mosaic.ptr<uint8_t>(2 * y), mosaic.ptr<uint8_t>(2 * y + 1)};
-      auto sample = [&](int index, int x) { return tile_rows[index / 2][2 * x + index % 2]; };
-      cv::Vec3b* out = bgr.ptr<cv::Vec3b>(y);
-      for (int x = 0; x < bgr.cols; ++x) {
-        const int g = sample(greens[0], x) + sample(greens[1], x);
-        out[x] = cv::Vec3b(sample(t.blue, x), static_cast<uint8_t>((g + 1) >> 1), sample(t.red, x));
+      auto at = [&](int index) { return tile_rows[index / 2] + index % 2; };
+      const uint8_t* red = at(t.red);
+      const uint8_t* blue = at(t.blue);
+      const uint8_t* green1 = at(greens[0]);
+      const uint8_t* green2 = at(greens[1]);
+      uint8_t* out = bgr.ptr<uint8_t>(y);
+      const int n = bgr.cols;
+      for (int x = 0; x < n; ++x) {
+        out[3 * x] = blue[2 * x];
+        out[3 * x + 1] = static_cast<uint8_t>((green1[2 * x] + green2[2 * x] + 1) >> 1);
+        out[3 * x + 2] = red[2 * x];
       }
     }
   });
