@@ -48,8 +48,8 @@ void superpixel(const cv::Mat& mosaic, BayerTile tile, cv::Mat& bgr) {
       const uint8_t* green1 = at(greens[0]);
       const uint8_t* green2 = at(greens[1]);
       uint8_t* out = bgr.ptr<uint8_t>(y);
-      const int n = bgr.cols;
-      for (int x = 0; x < n; ++x) {
+      const int cols = bgr.cols;
+      for (int x = 0; x < cols; ++x) {
         out[3 * x] = blue[2 * x];
         out[3 * x + 1] = static_cast<uint8_t>((green1[2 * x] + green2[2 * x] + 1) >> 1);
         out[3 * x + 2] = red[2 * x];
