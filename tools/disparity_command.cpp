@@ -47,7 +47,8 @@ int run_disparity(const DisparityArgs& args) {
   if (!left) return fail(kBadInput, left.error().message);
   auto right = read_image(args.right);
   if (!right) return fail(kBadInput, right.error().message);
-  if (Status s = check_pair(args.left, *left, args.right, *right); !s) return fail(kBadInput, s.error().message);
+  if (Status s = check_pair(args.left, *left, args.right, *right); !s)
+    return fail(kBadInput, s.error().message);
 
   cv::Mat rect_left = *left, rect_right = *right;
   double rectify_ms = 0;
@@ -60,9 +61,10 @@ int run_disparity(const DisparityArgs& args) {
     if (left->size() == full) scale = 1.0;
     if (left->cols * 2 == full.width && left->rows * 2 == full.height) scale = 0.5;
     if (scale == 0) {
-      return fail(kBadInput, args.left + " is " + std::to_string(left->cols) + "x" + std::to_string(left->rows) +
-                                 " but " + args.calib + " is calibrated for " + std::to_string(full.width) + "x" +
-                                 std::to_string(full.height) + " (the images must be that size or half of it)");
+      return fail(kBadInput, args.left + " is " + std::to_string(left->cols) + "x" +
+                                 std::to_string(left->rows) + " but " + args.calib + " is calibrated for " +
+                                 std::to_string(full.width) + "x" + std::to_string(full.height) +
+                                 " (the images must be that size or half of it)");
     }
     auto rectifier = StereoRectifier::create(*camera, scale);
     if (!rectifier) return fail(kBadInput, args.calib + ": " + rectifier.error().message);
@@ -90,8 +92,9 @@ int run_disparity(const DisparityArgs& args) {
     }
   }
   std::printf("%dx%d, %d disparities: measured density %.1f%%%s; rectify %.1f ms, match %.1f ms -> %s\n",
-              result.cols, result.rows, options.disparity.num_disparities, 100.0 * disparity_density(measured),
-              args.filled ? " (written: filled)" : "", rectify_ms, match_ms, args.out.c_str());
+              result.cols, result.rows, options.disparity.num_disparities,
+              100.0 * disparity_density(measured), args.filled ? " (written: filled)" : "", rectify_ms,
+              match_ms, args.out.c_str());
   return 0;
 }
 
@@ -99,15 +102,17 @@ int run_disparity(const DisparityArgs& args) {
 
 void register_disparity_command(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<DisparityArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "disparity",
-      "Disparity of a stereo pair with lineloc's matcher (OpenCV SGBM, the stereo options), written as PFM in "
-      "pixels of the left view, invalid = inf. LEFT and RIGHT are taken as rectified unless --calib is given.");
+  CLI::App* cmd = app.add_subcommand("disparity",
+                                     "Disparity of a stereo pair with lineloc's matcher (OpenCV SGBM, the "
+                                     "stereo options), written as PFM in "
+                                     "pixels of the left view, invalid = inf. LEFT and RIGHT are taken as "
+                                     "rectified unless --calib is given.");
   cmd->add_option("LEFT", args->left, "left image (camera 1)")->required();
   cmd->add_option("RIGHT", args->right, "right image (camera 2)")->required();
   cmd->add_option("--out", args->out, "output disparity, PFM (Middlebury float format)")->required();
-  cmd->add_option("--calib", args->calib,
-                  "camera.yaml (DESIGN.md §5): rectify first; the images must be its image_size or half of it");
+  cmd->add_option(
+      "--calib", args->calib,
+      "camera.yaml (DESIGN.md §5): rectify first; the images must be its image_size or half of it");
   cmd->add_option("--options", args->options, "YAML with a `stereo:` section (matcher parameters)");
   cmd->add_flag("--filled", args->filled,
                 "write the filled disparity (holes guessed from the background) instead of the measured one");

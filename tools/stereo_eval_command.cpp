@@ -53,7 +53,8 @@ double median(std::vector<double> v) {
 cv::Ptr<cv::StereoSGBM> baseline_matcher(int num_disparities, int channels) {
   const int block = 3;
   return cv::StereoSGBM::create(0, num_disparities, block, 8 * channels * block * block,
-                                32 * channels * block * block, 1, 63, 10, 100, 32, cv::StereoSGBM::MODE_SGBM_3WAY);
+                                32 * channels * block * block, 1, 63, 10, 100, 32,
+                                cv::StereoSGBM::MODE_SGBM_3WAY);
 }
 
 nlohmann::json score_json(const DisparityScore& s) {
@@ -64,8 +65,8 @@ nlohmann::json score_json(const DisparityScore& s) {
 }
 
 void print_row(const char* name, const DisparityScore& s, double ms) {
-  std::printf("%-26s %9.2f %8.1f%% %10.3f %11.2f %10.1f\n", name, s.bad_percent, 100.0 * s.density, s.valid_mean_abs,
-              s.valid_bad_percent, ms);
+  std::printf("%-26s %9.2f %8.1f%% %10.3f %11.2f %10.1f\n", name, s.bad_percent, 100.0 * s.density,
+              s.valid_mean_abs, s.valid_bad_percent, ms);
 }
 
 int run_stereo_eval(const StereoEvalArgs& args) {
@@ -79,20 +80,23 @@ int run_stereo_eval(const StereoEvalArgs& args) {
   if (!left) return fail(kBadInput, left.error().message);
   auto right = read_image(args.right);
   if (!right) return fail(kBadInput, right.error().message);
-  if (Status s = check_pair(args.left, *left, args.right, *right); !s) return fail(kBadInput, s.error().message);
+  if (Status s = check_pair(args.left, *left, args.right, *right); !s)
+    return fail(kBadInput, s.error().message);
   cv::Mat gt;
   if (!std::filesystem::is_regular_file(args.gt)) return fail(kBadInput, args.gt + ": no such file");
   if (cv::ximgproc::readGT(args.gt, gt) != 0) {
     return fail(kBadInput, args.gt + ": not a ground-truth disparity (8-bit grey Middlebury or MPI-Sintel)");
   }
-  if (gt.size() != left->size()) return fail(kBadInput, args.gt + ": ground truth is not the size of the images");
+  if (gt.size() != left->size())
+    return fail(kBadInput, args.gt + ": ground truth is not the size of the images");
   const int num_disp = args.max_disp > 0 ? (args.max_disp + 15) / 16 * 16 : ((left->cols / 8) + 15) & -16;
   options.disparity.num_disparities = num_disp;
   auto matcher = DisparityMatcher::create(options.disparity);
   if (!matcher) return fail(kBadInput, matcher.error().message);
   auto baseline = baseline_matcher(num_disp, left->channels());
   const cv::Rect roi = matcher_roi(left->size(), 0, num_disp, baseline->getBlockSize());
-  if (roi.width <= 0 || roi.height <= 0) return fail(kBadInput, "the disparity range is wider than the images");
+  if (roi.width <= 0 || roi.height <= 0)
+    return fail(kBadInput, "the disparity range is wider than the images");
 
   cv::Mat base_fixed, measured, filled;
   std::vector<double> base_ms, ours_ms;
@@ -132,15 +136,16 @@ int run_stereo_eval(const StereoEvalArgs& args) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::printf("%dx%d, %d disparities, ROI x %d..%d y %d..%d, median of %d runs\n", left->cols, left->rows, num_disp,
-              roi.x, roi.x + roi.width - 1, roi.y, roi.y + roi.height - 1, args.runs);
-  std::printf("%-26s %9s %9s %10s %11s %10s\n", "", "bad-2.0 %", "density", "valid MAE", "valid bad %", "time ms");
+  std::printf("%dx%d, %d disparities, ROI x %d..%d y %d..%d, median of %d runs\n", left->cols, left->rows,
+              num_disp, roi.x, roi.x + roi.width - 1, roi.y, roi.y + roi.height - 1, args.runs);
+  std::printf("%-26s %9s %9s %10s %11s %10s\n", "", "bad-2.0 %", "density", "valid MAE", "valid bad %",
+              "time ms");
   print_row("baseline SGBM_3WAY", *base_score, base_t);
   print_row("lineloc measured", *measured_score, ours_t);
   print_row("lineloc filled (dense)", *filled_score, ours_t);
   std::printf("time ratio lineloc / baseline: %.2f\n", ratio);
-  std::printf("acceptance (bad-2.0 of the dense output <= %.0f%% at <= %.1fx the baseline's time): %s\n", kAcceptBad,
-              kAcceptRatio, met ? "met" : "NOT met");
+  std::printf("acceptance (bad-2.0 of the dense output <= %.0f%% at <= %.1fx the baseline's time): %s\n",
+              kAcceptBad, kAcceptRatio, met ? "met" : "NOT met");
   return 0;
 }
 
@@ -160,8 +165,9 @@ void register_stereo_eval_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--runs", args->runs, "timed runs of each matcher (median reported)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--max-disp", args->max_disp,
-                  "disparity range of both matchers, rounded up to a multiple of 16 (default: ((width/8)+15)&-16)")
+  cmd->add_option(
+         "--max-disp", args->max_disp,
+         "disparity range of both matchers, rounded up to a multiple of 16 (default: ((width/8)+15)&-16)")
       ->check(CLI::Range(16, 1024));
   cmd->add_option("--options", args->options, "YAML with a `stereo:` section for lineloc's matcher");
   cmd->add_flag("--json", args->json, "print one JSON object instead of the table");

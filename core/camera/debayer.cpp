@@ -84,8 +84,9 @@ Status debayer_mosaic(std::span<const uint8_t> mosaic, int width, int height, Ba
                  " mosaic is too small (at least one 2x2 tile)"};
   }
   if (mosaic.size() < static_cast<size_t>(width) * static_cast<size_t>(height)) {
-    return Error{"debayer: plane holds " + std::to_string(mosaic.size()) + " bytes, a " + std::to_string(width) +
-                 "x" + std::to_string(height) + " mosaic needs " + std::to_string(width * height)};
+    return Error{"debayer: plane holds " + std::to_string(mosaic.size()) + " bytes, a " +
+                 std::to_string(width) + "x" + std::to_string(height) + " mosaic needs " +
+                 std::to_string(width * height)};
   }
   if (resolution != DebayerResolution::kFull && (width % 2 != 0 || height % 2 != 0)) {
     return Error{"debayer: half resolution needs even sides, the mosaic is " + std::to_string(width) + "x" +
@@ -114,7 +115,8 @@ Status debayer_mosaic(std::span<const uint8_t> mosaic, int width, int height, Ba
 Status debayer_sensor(const BayerPlanes& planes, Sensor sensor, BayerTile tile, DebayerResolution resolution,
                       cv::Mat& bgr, cv::Mat& scratch) {
   const std::span<const uint8_t> plane = planes.of(sensor);
-  if (plane.empty()) return Error{std::string("debayer: the frame carries no ") + to_string(sensor) + " sensor"};
+  if (plane.empty())
+    return Error{std::string("debayer: the frame carries no ") + to_string(sensor) + " sensor"};
   return debayer_mosaic(plane, planes.width, planes.height, tile, resolution, bgr, scratch);
 }
 

@@ -35,7 +35,8 @@ void disparity_to_fixed_point(const cv::Mat& disparity, int min_disparity, cv::M
 
 Result<DisparityScore> score_disparity(const cv::Mat& ground_truth, const cv::Mat& disparity, cv::Rect roi,
                                        double threshold_px) {
-  if (ground_truth.type() != CV_16SC1 || disparity.type() != CV_32FC1 || ground_truth.size() != disparity.size()) {
+  if (ground_truth.type() != CV_16SC1 || disparity.type() != CV_32FC1 ||
+      ground_truth.size() != disparity.size()) {
     return Error{"disparity score: ground truth (CV_16S) and disparity (CV_32F) must be of one size"};
   }
   if (roi.area() <= 0 || (roi & cv::Rect(cv::Point(), disparity.size())) != roi) {
@@ -45,8 +46,8 @@ Result<DisparityScore> score_disparity(const cv::Mat& ground_truth, const cv::Ma
   cv::Mat fixed;
   disparity_to_fixed_point(disparity, 0, fixed);
   // The metric exactly as the ximgproc sample reports it; the threshold is in 1/16 pixels there.
-  score.bad_percent =
-      cv::ximgproc::computeBadPixelPercent(ground_truth, fixed, roi, static_cast<int>(std::lround(threshold_px * 16)));
+  score.bad_percent = cv::ximgproc::computeBadPixelPercent(ground_truth, fixed, roi,
+                                                           static_cast<int>(std::lround(threshold_px * 16)));
   size_t valid = 0, valid_bad = 0;
   double abs_sum = 0;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
@@ -65,7 +66,8 @@ Result<DisparityScore> score_disparity(const cv::Mat& ground_truth, const cv::Ma
   if (score.known == 0) return Error{"disparity score: no known ground truth inside the ROI"};
   score.density = static_cast<double>(valid) / static_cast<double>(score.known);
   score.valid_mean_abs = valid > 0 ? abs_sum / static_cast<double>(valid) : 0;
-  score.valid_bad_percent = valid > 0 ? 100.0 * static_cast<double>(valid_bad) / static_cast<double>(valid) : 0;
+  score.valid_bad_percent =
+      valid > 0 ? 100.0 * static_cast<double>(valid_bad) / static_cast<double>(valid) : 0;
   return score;
 }
 

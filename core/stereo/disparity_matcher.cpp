@@ -47,7 +47,8 @@ Result<DisparityMatcher> DisparityMatcher::create(const DisparityOptions& option
   return m;
 }
 
-Status DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& measured, cv::Mat* filled) {
+Status DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& measured,
+                                 cv::Mat* filled) {
   if (left.empty() || left.size() != right.size() || left.type() != right.type()) {
     return Error{"disparity: left " + size_text(left.size()) + " and right " + size_text(right.size()) +
                  " views must be non-empty and of the same size and type"};

@@ -28,7 +28,8 @@ std::optional<SgbmMode> parse_sgbm_mode(std::string_view text) {
 Status validate(const DisparityOptions& o) {
   auto bad = [](const std::string& field, const std::string& why) { return Error{field + ": " + why}; };
   if (o.num_disparities < 16 || o.num_disparities % 16 != 0 || o.num_disparities > 1024) {
-    return bad("num_disparities", std::to_string(o.num_disparities) + " must be a multiple of 16 in 16..1024");
+    return bad("num_disparities",
+               std::to_string(o.num_disparities) + " must be a multiple of 16 in 16..1024");
   }
   if (o.min_disparity < -1024 || o.min_disparity > 1024) {
     return bad("min_disparity", std::to_string(o.min_disparity) + " is outside -1024..1024");
@@ -49,7 +50,8 @@ Status validate(const DisparityOptions& o) {
     return bad("wls_min_confidence", "must be in 0..255");
   }
   if (o.fill_median != 0 && o.fill_median != 3 && o.fill_median != 5) {
-    return bad("fill_median", std::to_string(o.fill_median) + " must be 0, 3 or 5 (cv::medianBlur on floats)");
+    return bad("fill_median",
+               std::to_string(o.fill_median) + " must be 0, 3 or 5 (cv::medianBlur on floats)");
   }
   return ok_status();
 }

@@ -79,7 +79,8 @@ Result<cv::Mat> read_pfm(const std::filesystem::path& path) {
   } catch (const std::exception&) {
     return Error{name + ": PFM header: scale '" + scale_text + "' is not a number"};
   }
-  if (scale == 0 || !std::isfinite(scale)) return Error{name + ": PFM header: scale must be finite and non-zero"};
+  if (scale == 0 || !std::isfinite(scale))
+    return Error{name + ": PFM header: scale must be finite and non-zero"};
   // Exactly one whitespace byte separates the header from the data.
   if (!std::isspace(in.get())) return Error{name + ": PFM header: no separator before the data"};
   const bool little = scale < 0;

@@ -24,7 +24,8 @@ Status reproject_disparity(const cv::Mat& measured, const RectifiedGeometry& g, 
     return Error{"reprojection: disparity must be CV_32FC1 of " + std::to_string(g.size.width) + "x" +
                  std::to_string(g.size.height) + " (the rectified size)"};
   }
-  if (g.size.width > 65535 || g.size.height > 65535) return Error{"reprojection: image too large for u16 pixels"};
+  if (g.size.width > 65535 || g.size.height > 65535)
+    return Error{"reprojection: image too large for u16 pixels"};
   points.clear();
   const double fb = g.f * g.baseline;
   // A disparity range instead of a depth range per pixel: d in [fB/max, fB/min] <=> Z in [min, max].
@@ -40,9 +41,10 @@ Status reproject_disparity(const cv::Mat& measured, const RectifiedGeometry& g, 
       const float d = row[u];
       if (!(d >= d_min && d <= d_max)) continue;  // also drops inf and NaN
       const float z = static_cast<float>(fb) / d;
-      const cv::Vec3f rectified((static_cast<float>(u) - cx) * z * inv_f, (static_cast<float>(v) - cy) * z * inv_f,
-                                z);
-      points.push_back({back * rectified, z * z * sigma_scale, static_cast<uint16_t>(u), static_cast<uint16_t>(v)});
+      const cv::Vec3f rectified((static_cast<float>(u) - cx) * z * inv_f,
+                                (static_cast<float>(v) - cy) * z * inv_f, z);
+      points.push_back(
+          {back * rectified, z * z * sigma_scale, static_cast<uint16_t>(u), static_cast<uint16_t>(v)});
     }
   }
   return ok_status();

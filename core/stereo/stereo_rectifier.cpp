@@ -36,20 +36,22 @@ Result<StereoRectifier> StereoRectifier::create(const CameraDescription& camera,
   }
   const double b = cv::norm(camera.T);
   if (!(b > 1e-3)) {
-    return Error{"stereo rectifier: baseline |T| = " + std::to_string(b) + " m is degenerate (at least 1 mm)"};
+    return Error{"stereo rectifier: baseline |T| = " + std::to_string(b) +
+                 " m is degenerate (at least 1 mm)"};
   }
   // X2 = R X1 + T: camera 2 to the right of camera 1 puts it at +x in camera 1's frame, so T = -R C2 has
   // x < 0. A vertical or swapped pair would rectify into something the horizontal matcher cannot use.
   if (!(-camera.T[0] > 0.7 * b)) {
-    return Error{"stereo rectifier: T = [" + std::to_string(camera.T[0]) + ", " + std::to_string(camera.T[1]) +
-                 ", " + std::to_string(camera.T[2]) +
+    return Error{"stereo rectifier: T = [" + std::to_string(camera.T[0]) + ", " +
+                 std::to_string(camera.T[1]) + ", " + std::to_string(camera.T[2]) +
                  "] is not a side-by-side pair with camera 2 on the right (expected T mostly along -x; are "
                  "the cameras swapped?)"};
   }
   const cv::Size full = camera.image_size;
   const cv::Size input(static_cast<int>(std::lround(full.width * scale)),
                        static_cast<int>(std::lround(full.height * scale)));
-  if (std::abs(input.width - full.width * scale) > 1e-9 || std::abs(input.height - full.height * scale) > 1e-9) {
+  if (std::abs(input.width - full.width * scale) > 1e-9 ||
+      std::abs(input.height - full.height * scale) > 1e-9) {
     return Error{"stereo rectifier: image_size " + size_text(full) + " does not halve into whole pixels"};
   }
   StereoRectifier r;
@@ -57,10 +59,11 @@ Result<StereoRectifier> StereoRectifier::create(const CameraDescription& camera,
   const cv::Mat K1(scaled(camera.K1, scale)), K2(scaled(camera.K2, scale));
   cv::Mat R1, R2, P1, P2, Q;
   try {
-    cv::stereoRectify(K1, camera.D1, K2, camera.D2, input, cv::Mat(camera.R), cv::Mat(camera.T), R1, R2, P1, P2,
-                      Q, cv::CALIB_ZERO_DISPARITY, 0.0, input);
+    cv::stereoRectify(K1, camera.D1, K2, camera.D2, input, cv::Mat(camera.R), cv::Mat(camera.T), R1, R2, P1,
+                      P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, input);
     if (!finite(R1) || !finite(R2) || !finite(P1) || !finite(P2) || P1.at<double>(0, 0) <= 0) {
-      return Error{"stereo rectifier: cv::stereoRectify returned a degenerate rectification (check K, D, R, T)"};
+      return Error{
+          "stereo rectifier: cv::stereoRectify returned a degenerate rectification (check K, D, R, T)"};
     }
     cv::initUndistortRectifyMap(K1, camera.D1, R1, P1, input, CV_16SC2, r.map1_left_, r.map2_left_);
     cv::initUndistortRectifyMap(K2, camera.D2, R2, P2, input, CV_16SC2, r.map1_right_, r.map2_right_);
@@ -88,8 +91,8 @@ Result<StereoRectifier> StereoRectifier::create(const CameraDescription& camera,
 Status StereoRectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_out,
                                 cv::Mat& right_out) const {
   if (left.size() != input_size_ || right.size() != input_size_) {
-    return Error{"stereo rectifier: images are " + size_text(left.size()) + " and " + size_text(right.size()) +
-                 ", the rectification maps are for " + size_text(input_size_)};
+    return Error{"stereo rectifier: images are " + size_text(left.size()) + " and " +
+                 size_text(right.size()) + ", the rectification maps are for " + size_text(input_size_)};
   }
   if (left.type() != right.type()) return Error{"stereo rectifier: left and right images differ in type"};
   cv::remap(left, left_out, map1_left_, map2_left_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);

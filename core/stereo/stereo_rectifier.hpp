@@ -14,11 +14,11 @@ namespace lineloc {
 // `baseline` metres along the rectified x axis, and a rectified-frame point X maps back into camera 1's
 // optical frame as R1^T X (what base_from_camera expects).
 struct RectifiedGeometry {
-  cv::Size size;     // of each rectified view
-  double f = 0;      // pixels
-  double cx = 0;     // pixels
-  double cy = 0;     // pixels
-  double baseline = 0;  // metres
+  cv::Size size;                        // of each rectified view
+  double f = 0;                         // pixels
+  double cx = 0;                        // pixels
+  double cy = 0;                        // pixels
+  double baseline = 0;                  // metres
   cv::Matx33d R1 = cv::Matx33d::eye();  // camera-1 optical frame -> rectified frame
 };
 

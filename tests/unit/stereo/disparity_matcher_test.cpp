@@ -72,7 +72,8 @@ TEST(DisparityMatcher, UnmatchablePatchStaysInvalid) {
   const cv::Mat inside = measured(cv::Rect(160, 60, 40, 40));
   int right_value = 0;
   for (int y = 0; y < inside.rows; ++y) {
-    for (int x = 0; x < inside.cols; ++x) right_value += std::abs(inside.at<float>(y, x) - 11.0f) <= 1.0f ? 1 : 0;
+    for (int x = 0; x < inside.cols; ++x)
+      right_value += std::abs(inside.at<float>(y, x) - 11.0f) <= 1.0f ? 1 : 0;
   }
   // Nothing there matches at 11 px: a few pixels near the patch's border may keep the surrounding shift
   // through SGBM's smoothing, the rest must be rejected rather than reported as a match.

@@ -43,9 +43,11 @@ TEST(StereoOptionsYaml, ReadsEveryGroup) {
 }
 
 TEST(StereoOptionsYaml, ErrorsNameTheLineAndKeyPath) {
-  expect_error("stereo:\n  disparity:\n    blok_size: 5\n", "test.yaml:3: stereo.disparity.blok_size: unknown key");
+  expect_error("stereo:\n  disparity:\n    blok_size: 5\n",
+               "test.yaml:3: stereo.disparity.blok_size: unknown key");
   expect_error("stereo:\n  colour: true\n", "stereo.colour: unknown key");
-  expect_error("stereo:\n  disparity: {block_size: five}\n", "stereo.disparity.block_size: 'five' is not a valid");
+  expect_error("stereo:\n  disparity: {block_size: five}\n",
+               "stereo.disparity.block_size: 'five' is not a valid");
   expect_error("stereo:\n  disparity: {mode: bm}\n", "unknown mode 'bm'");
   expect_error("stereo:\n  disparity: {num_disparities: 50}\n", "stereo.disparity.num_disparities");
   expect_error("stereo:\n  scale: 0.3\n", "stereo.scale");

@@ -24,7 +24,8 @@ CameraDescription synthetic_camera() {
 }
 
 // A Gaussian blob (sigma 2 px) centred on where camera (K, D) at `scale` sees the camera-frame point X.
-cv::Mat blob_image(const cv::Matx33d& K_full, const cv::Mat& D, double scale, cv::Size size, const cv::Vec3d& X) {
+cv::Mat blob_image(const cv::Matx33d& K_full, const cv::Mat& D, double scale, cv::Size size,
+                   const cv::Vec3d& X) {
   cv::Matx33d K = K_full;
   K(0, 0) *= scale;
   K(1, 1) *= scale;
