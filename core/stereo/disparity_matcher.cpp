@@ -69,7 +69,7 @@ Status DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::
     left_matcher_->compute(left, right, raw_left_);
     if (!o.wls) {
       fixed_point_to_disparity(raw_left_, o.min_disparity, measured);
-      if (filled) fill_holes(measured, o.fill_median, *filled);
+      if (filled) fill_holes(measured, o.fill_median, *filled, fill_scratch_);
       return ok_status();
     }
     right_matcher_->compute(right, left, raw_right_);
@@ -109,12 +109,14 @@ void fixed_point_to_disparity(const cv::Mat& fixed16, int min_disparity, cv::Mat
   });
 }
 
-void fill_holes(const cv::Mat& measured, int median_size, cv::Mat& filled) {
-  measured.copyTo(filled);
-  cv::parallel_for_(cv::Range(0, filled.rows), [&](const cv::Range& rows) {
+void fill_holes(const cv::Mat& measured, int median_size, cv::Mat& filled, cv::Mat& scratch) {
+  // Without a median the scanline fill writes straight into `filled`; with one it goes to `scratch` first.
+  cv::Mat& lines = median_size >= 3 ? scratch : filled;
+  measured.copyTo(lines);
+  cv::parallel_for_(cv::Range(0, lines.rows), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
-      float* d = filled.ptr<float>(y);
-      const int w = filled.cols;
+      float* d = lines.ptr<float>(y);
+      const int w = lines.cols;
       int x = 0;
       while (x < w) {
         if (std::isfinite(d[x])) {
@@ -131,7 +133,7 @@ void fill_holes(const cv::Mat& measured, int median_size, cv::Mat& filled) {
       }
     }
   });
-  if (median_size >= 3) cv::medianBlur(filled.clone(), filled, median_size);
+  if (median_size >= 3) cv::medianBlur(lines, filled, median_size);
 }
 
 double disparity_density(const cv::Mat& disparity) {

@@ -35,6 +35,7 @@ class DisparityMatcher {
   cv::Ptr<cv::StereoMatcher> right_matcher_;  // WLS only
   cv::Ptr<cv::ximgproc::DisparityWLSFilter> wls_;
   cv::Mat raw_left_, raw_right_, wls_out_;  // CV_16S, disparity * 16
+  cv::Mat fill_scratch_;                    // CV_32F, the scanline fill before its median
 };
 
 // SGBM's fixed-point output (CV_16S, disparity * 16; anything below min_disparity * 16 is invalid) as
@@ -44,8 +45,8 @@ void fixed_point_to_disparity(const cv::Mat& fixed16, int min_disparity, cv::Mat
 // The dense guess of the `filled` output: every hole takes the smaller of the valid disparities at its two
 // ends along the row (a hole is mostly occlusion, and occluded pixels belong to the background), a row's
 // open ends take their one neighbour; then a median of `median_size` (0 = none, 3 or 5). Rows without any
-// valid pixel stay +inf.
-void fill_holes(const cv::Mat& measured, int median_size, cv::Mat& filled);
+// valid pixel stay +inf. `filled` and `scratch` are allocated only when their size or type differ.
+void fill_holes(const cv::Mat& measured, int median_size, cv::Mat& filled, cv::Mat& scratch);
 
 // The fraction of finite pixels of a CV_32F disparity.
 double disparity_density(const cv::Mat& disparity);

@@ -119,12 +119,12 @@ TEST(DisparityMatcher, WlsVariantMeasuresTheShiftToo) {
 TEST(FillHoles, TakesTheBackgroundSideOfEachHole) {
   const float inf = std::numeric_limits<float>::infinity();
   cv::Mat d = (cv::Mat_<float>(1, 8) << inf, 5, 5, inf, inf, 9, inf, 3);
-  cv::Mat filled;
-  fill_holes(d, 0, filled);
+  cv::Mat filled, scratch;
+  fill_holes(d, 0, filled, scratch);
   const cv::Mat expected = (cv::Mat_<float>(1, 8) << 5, 5, 5, 5, 5, 9, 3, 3);
   EXPECT_EQ(cv::norm(filled, expected, cv::NORM_INF), 0.0);
   cv::Mat empty_row(1, 4, CV_32FC1, cv::Scalar(inf));
-  fill_holes(empty_row, 3, filled);
+  fill_holes(empty_row, 3, filled, scratch);
   EXPECT_EQ(disparity_density(filled), 0.0);
 }
 
