@@ -23,7 +23,9 @@ Result<BuildingClassifier> BuildingClassifier::from_model(ClassifierModel model)
   if (!std::isfinite(model.platt.a) || !std::isfinite(model.platt.b))
     return Error{"the Platt parameters are not finite"};
   if (!(model.threshold >= 0 && model.threshold <= 1)) return Error{"the threshold is not in [0, 1]"};
-  return BuildingClassifier(std::move(model));
+  auto decision = RbfDecision::from_svm(*model.svm);
+  if (!decision) return decision.error();
+  return BuildingClassifier(std::move(model), std::move(*decision));
 }
 
 Status BuildingClassifier::classify(const cv::Mat& bgr, cv::Mat& probability) const {
@@ -47,7 +49,7 @@ Status BuildingClassifier::classify_features(const cv::Mat& features, cv::Mat& p
   if (features.rows == 0) return ok_status();
   features.copyTo(ws.samples);
   apply_feature_scaling(model_.scaling, ws.samples);
-  building_decision(*model_.svm, ws.samples, ws.raw);
+  decision_.evaluate(ws.samples, ws.raw);
   for (int i = 0; i < features.rows; ++i)
     probability.at<float>(i) = static_cast<float>(model_.platt.probability(ws.raw.at<float>(i)));
   return ok_status();

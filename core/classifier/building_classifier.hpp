@@ -10,6 +10,7 @@
 
 #include "core/classifier/feature_scaling.hpp"
 #include "core/classifier/platt_scaling.hpp"
+#include "core/classifier/rbf_decision.hpp"
 #include "core/classifier/window_features.hpp"
 #include "core/common/result.hpp"
 
@@ -57,11 +58,14 @@ class BuildingClassifier {
   Status classify_features(const cv::Mat& features, cv::Mat& probability, ClassifierWorkspace& workspace) const;
 
  private:
-  explicit BuildingClassifier(ClassifierModel model) : model_(std::move(model)) {}
+  BuildingClassifier(ClassifierModel model, RbfDecision decision)
+      : model_(std::move(model)), decision_(std::move(decision)) {}
   ClassifierModel model_;
+  RbfDecision decision_;  // the SVM's decision function in a faster form
 };
 
-// SVM decision values of scaled feature rows, signed so that larger means more building-like.
+// SVM decision values of scaled feature rows, signed so that larger means more building-like, through
+// cv::ml::SVM::predict (training uses it; classify() uses the equal, faster RbfDecision).
 void building_decision(const cv::ml::SVM& svm, const cv::Mat& scaled, cv::Mat& decision);
 
 }  // namespace lineloc

@@ -109,22 +109,25 @@ Result<TrainedClassifier> train_building_classifier(const std::vector<LabelledIm
   cv::Mat responses(n, 1, CV_32S);
   for (int i = 0; i < n; ++i) responses.at<int>(i) = classes[static_cast<std::size_t>(i)] == o.building_class;
 
-  // Folds stratified by class: shuffle within each class, deal round-robin.
+  // Folds by image: neighbouring windows of one image are nearly alike, so holding out windows of images
+  // that were also trained on would make the held-out figures (and the threshold chosen on them)
+  // optimistic. Images are shuffled and dealt round-robin.
   std::vector<int> fold(static_cast<std::size_t>(n));
   {
+    std::vector<int> image_fold(images.size());
+    std::vector<int> order(images.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     std::mt19937 rng(o.seed + 1);
-    std::map<int, std::vector<int>> by_class;
-    for (int i = 0; i < n; ++i) by_class[classes[static_cast<std::size_t>(i)]].push_back(i);
-    int next = 0;
-    for (auto& [cls, members] : by_class) {
-      std::shuffle(members.begin(), members.end(), rng);
-      for (int i : members) fold[static_cast<std::size_t>(i)] = next++ % o.folds;
-    }
+    std::shuffle(order.begin(), order.end(), rng);
+    for (std::size_t i = 0; i < order.size(); ++i) image_fold[static_cast<std::size_t>(order[i])] = static_cast<int>(i) % o.folds;
+    for (int i = 0; i < n; ++i)
+      fold[static_cast<std::size_t>(i)] = image_fold[static_cast<std::size_t>(all->image[static_cast<std::size_t>(picked[static_cast<std::size_t>(i)])])];
   }
   std::vector<double> decision(static_cast<std::size_t>(n));
   for (int k = 0; k < o.folds; ++k) {
     std::vector<int> train, held;
     for (int i = 0; i < n; ++i) (fold[static_cast<std::size_t>(i)] == k ? held : train).push_back(i);
+    if (held.empty() || train.empty()) return Error{"cross-validation needs at least as many images as folds"};
     cv::Ptr<cv::ml::SVM> svm = train_svm(rows_of(samples, train), rows_of(responses, train), o);
     cv::Mat d;
     building_decision(*svm, rows_of(samples, held), d);

@@ -29,7 +29,7 @@ struct ClassifierTrainingOptions {
   unsigned seed = 1;
   // The threshold maximizes cross-validated balanced accuracy among those calling at most this share of
   // tree windows building (when the training data has trees).
-  double max_tree_rate = 0.08;
+  double max_tree_rate = 0.10;
   std::map<std::string, std::string> provenance;  // copied into the model (e.g. the command line)
 };
 

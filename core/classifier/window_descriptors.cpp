@@ -67,6 +67,7 @@ std::vector<std::string> descriptor_names() {
                                 "lab_a_std", "lab_b_std", "gradient_mean"};
   for (int i = 0; i < 8; ++i) n.push_back("orientation_" + std::to_string(i));
   for (int i = 0; i < 10; ++i) n.push_back("lbp_" + std::to_string(i));
+  for (const char* name : {"hough_fraction", "coherence", "coarse_gradient"}) n.push_back(name);
   return n;
 }
 
@@ -89,7 +90,7 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
         const int w = x1 - x0, h = y1 - y0;
         const double cx = 0.5 * (w - 1), cy = 0.5 * (h - 1);
         double sum_bgr[3] = {0, 0, 0}, sum_lab[3] = {0, 0, 0}, sq_lab[3] = {0, 0, 0};
-        double c2 = 0, s2 = 0, magnitude = 0;
+        double c2 = 0, s2 = 0, magnitude = 0, jxx = 0, jyy = 0, jxy = 0, coarse = 0;
         double orientation[8] = {0, 0, 0, 0, 0, 0, 0, 0};
         int lbp[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
         int edges = 0;
@@ -118,6 +119,9 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
               if (angle >= 180.f) angle -= 180.f;
               orientation[std::min(7, static_cast<int>(angle / 22.5f))] += m;
               magnitude += m;
+              jxx += gx * gx;
+              jyy += gy * gy;
+              jxy += gx * gy;
             }
           }
         }
@@ -137,6 +141,7 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
           const std::uint8_t* up = p.grey.ptr<std::uint8_t>(std::max(0, y - 1));
           const std::uint8_t* mid = p.grey.ptr<std::uint8_t>(y);
           const std::uint8_t* down = p.grey.ptr<std::uint8_t>(std::min(p.grey.rows - 1, y + 1));
+          const std::uint16_t* half = p.coarse.ptr<std::uint16_t>(std::min(p.coarse.rows - 1, y / 2));
           for (int x = x0; x < x1; ++x) {
             for (int k = 0; k < 3; ++k) {
               const double v = lab[x][k];
@@ -149,6 +154,7 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
             const int code = (up[xl] > c) | (up[x] > c) << 1 | (up[xr] > c) << 2 | (mid[xr] > c) << 3 |
                              (down[xr] > c) << 4 | (down[x] > c) << 5 | (down[xl] > c) << 6 | (mid[xl] > c) << 7;
             ++lbp[kLbpBins[code]];
+            coarse += half[std::min(p.coarse.cols - 1, x / 2)];
           }
         }
         for (int k = 0; k < 3; ++k) {
@@ -161,6 +167,10 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
         f[kGradientMean] = static_cast<float>(std::log1p(magnitude / n));
         for (int k = 0; k < 8; ++k) f[kOrientation0 + k] = magnitude > 0 ? static_cast<float>(orientation[k] / magnitude) : 0.125f;
         for (int k = 0; k < 10; ++k) f[kLbp0 + k] = static_cast<float>(lbp[k] / n);
+        f[kHoughFraction] = edges > 0 ? f[kHoughPeak] * static_cast<float>(std::max(w, h)) / edges : 0.f;
+        const double trace = jxx + jyy;
+        f[kCoherence] = trace > 0 ? static_cast<float>(std::hypot(jxx - jyy, 2 * jxy) / trace) : 0.f;
+        f[kCoarseGradient] = static_cast<float>(std::log1p(coarse / n));
       }
     }
   });

@@ -27,7 +27,10 @@ enum Descriptor : int {
   kGradientMean,  // log(1 + mean L1 Sobel magnitude)
   kOrientation0,  // 8 bins of unsigned gradient orientation over [0, 180) deg weighted by magnitude, sum 1
   kLbp0 = kOrientation0 + 8,  // 10 bins of uniform LBP(8,1): 0..8 bright neighbours, 9 non-uniform; sum 1
-  kDescriptorCount = kLbp0 + 10,
+  kHoughFraction = kLbp0 + 10,  // Hough peak / edge pixels: how many edges lie on one line (facades) or not
+  kCoherence,       // structure-tensor coherence of all gradients, 0 (isotropic: foliage) .. 1 (one direction)
+  kCoarseGradient,  // log(1 + mean L1 Sobel magnitude at half resolution): texture scale, with kGradientMean
+  kDescriptorCount,
 };
 
 std::vector<std::string> descriptor_names();
@@ -39,6 +42,7 @@ struct ImagePlanes {
   const cv::Mat& dy;     // CV_16S Sobel
   const cv::Mat& edges;  // CV_8U Canny, 255 = edge
   const cv::Mat& lab;    // CV_8UC3, empty when only the paper's descriptors are needed
+  const cv::Mat& coarse;  // CV_16U L1 Sobel magnitude of the half-resolution grey image (with lab)
 };
 
 // Fills `out` (grid.area() x kDescriptorCount, CV_32F); the Lab/texture columns are left 0 when

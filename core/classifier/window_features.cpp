@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 
 #include "core/classifier/window_context.hpp"
@@ -59,8 +61,21 @@ Status compute_window_features(const cv::Mat& bgr, const FeatureOptions& options
   cv::Sobel(ws.grey, ws.dx, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
   cv::Sobel(ws.grey, ws.dy, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
   cv::Canny(ws.dx, ws.dy, ws.edges, options.canny_low, options.canny_high);
-  if (extended) cv::cvtColor(bgr, ws.lab, cv::COLOR_BGR2Lab);
-  const ImagePlanes planes{bgr, ws.grey, ws.dx, ws.dy, ws.edges, extended ? ws.lab : cv::Mat()};
+  if (extended) {
+    cv::cvtColor(bgr, ws.lab, cv::COLOR_BGR2Lab);
+    cv::pyrDown(ws.grey, ws.half);
+    cv::Sobel(ws.half, ws.half_dx, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(ws.half, ws.half_dy, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+    ws.coarse.create(ws.half.size(), CV_16U);
+    for (int y = 0; y < ws.half.rows; ++y) {
+      const std::int16_t* gx = ws.half_dx.ptr<std::int16_t>(y);
+      const std::int16_t* gy = ws.half_dy.ptr<std::int16_t>(y);
+      std::uint16_t* m = ws.coarse.ptr<std::uint16_t>(y);
+      for (int x = 0; x < ws.half.cols; ++x) m[x] = static_cast<std::uint16_t>(std::abs(gx[x]) + std::abs(gy[x]));
+    }
+  }
+  const cv::Mat none;
+  const ImagePlanes planes{bgr, ws.grey, ws.dx, ws.dy, ws.edges, extended ? ws.lab : none, extended ? ws.coarse : none};
 
   ws.base.create(grid.area(), kDescriptorCount, CV_32F);
   compute_descriptors(planes, options, ws.base);

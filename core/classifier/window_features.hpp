@@ -47,7 +47,7 @@ cv::Size window_grid(cv::Size image, int window);
 
 // Buffers reused from one image to the next (whole-image planes). Not shared between threads.
 struct FeatureWorkspace {
-  cv::Mat grey, dx, dy, edges, lab, base;
+  cv::Mat grey, dx, dy, edges, lab, half, half_dx, half_dy, coarse, base;
 };
 
 // Fills `features` (CV_32F, one row per window, row-major over the window grid, feature_count(set)
