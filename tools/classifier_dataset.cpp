@@ -59,9 +59,9 @@ Result<std::vector<LabelledImage>> load_labelled_images(const std::filesystem::p
     if (classes.type() != CV_8UC1)
       return Error{label.string() + ": a label image must be 8-bit single-channel (pixel value = class)"};
     if (classes.size() != bgr->size())
-      return Error{file.string() + " (" + std::to_string(bgr->cols) + "x" + std::to_string(bgr->rows) + ") and " +
-                   label.string() + " (" + std::to_string(classes.cols) + "x" + std::to_string(classes.rows) +
-                   ") differ in size"};
+      return Error{file.string() + " (" + std::to_string(bgr->cols) + "x" + std::to_string(bgr->rows) +
+                   ") and " + label.string() + " (" + std::to_string(classes.cols) + "x" +
+                   std::to_string(classes.rows) + ") differ in size"};
     out.push_back({file.string(), label.string(), std::move(*bgr), std::move(classes)});
   }
   return out;

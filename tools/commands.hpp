@@ -20,5 +20,8 @@ void register_probe_command(CLI::App& app, CommandContext& ctx);   // probe (dev
 void register_camera_command(CLI::App& app, CommandContext& ctx);  // camera (grab frames through the decoder)
 void register_ptu_command(CLI::App& app, CommandContext& ctx);     // ptu (Biclops pan-tilt head)
 void register_odom_command(CLI::App& app, CommandContext& ctx);    // odom (CAN wheel odometry)
+void register_train_classifier_command(CLI::App& app, CommandContext& ctx);  // train-classifier
+void register_classify_command(CLI::App& app, CommandContext& ctx);          // classify (building mask)
+void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
 
 }  // namespace lineloc::tools

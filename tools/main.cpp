@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   lineloc::tools::register_camera_command(app, ctx);
   lineloc::tools::register_ptu_command(app, ctx);
   lineloc::tools::register_odom_command(app, ctx);
+  lineloc::tools::register_train_classifier_command(app, ctx);
+  lineloc::tools::register_classify_command(app, ctx);
+  lineloc::tools::register_eval_classifier_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,9 +23,9 @@ inline constexpr int kClassifierModelVersion = 1;
 struct ClassifierModel {
   FeatureOptions features;
   FeatureScaling scaling;
-  cv::Ptr<cv::ml::SVM> svm;  // trained on scaled features; class 1 = building
-  PlattSigmoid platt;        // of building_decision()
-  float threshold = 0.5f;    // operating point: building when P >= threshold
+  cv::Ptr<cv::ml::SVM> svm;                       // trained on scaled features; class 1 = building
+  PlattSigmoid platt;                             // of building_decision()
+  float threshold = 0.5f;                         // operating point: building when P >= threshold
   std::map<std::string, std::string> provenance;  // training data, command, options, figures
 };
 
@@ -55,7 +55,8 @@ class BuildingClassifier {
   Status classify(const cv::Mat& bgr, cv::Mat& probability, ClassifierWorkspace& workspace) const;
 
   // Probabilities of already computed, unscaled feature rows (CV_32F): training and evaluation use this.
-  Status classify_features(const cv::Mat& features, cv::Mat& probability, ClassifierWorkspace& workspace) const;
+  Status classify_features(const cv::Mat& features, cv::Mat& probability,
+                           ClassifierWorkspace& workspace) const;
 
  private:
   BuildingClassifier(ClassifierModel model, RbfDecision decision)

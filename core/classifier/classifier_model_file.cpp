@@ -27,7 +27,8 @@ void write_vector(cv::FileStorage& fs, const char* key, const std::vector<T>& v)
 // Reads a required key; a missing or mistyped one is a clear error rather than OpenCV's default value.
 Result<double> number(const cv::FileNode& parent, const char* key) {
   const cv::FileNode n = parent[key];
-  if (n.empty() || (!n.isReal() && !n.isInt())) return Error{std::string("missing or non-numeric '") + key + "'"};
+  if (n.empty() || (!n.isReal() && !n.isInt()))
+    return Error{std::string("missing or non-numeric '") + key + "'"};
   return static_cast<double>(n);
 }
 
@@ -46,22 +47,26 @@ Result<std::vector<float>> float_list(const cv::FileNode& parent, const char* ke
 Result<ClassifierModel> parse_model(const cv::FileStorage& fs) {
   const cv::FileNode root = fs.root();
   const cv::FileNode version = root["lineloc_building_classifier"];
-  if (version.empty()) return Error{"not a lineloc building classifier (no 'lineloc_building_classifier' key)"};
+  if (version.empty())
+    return Error{"not a lineloc building classifier (no 'lineloc_building_classifier' key)"};
   if (!version.isInt() || static_cast<int>(version) != kClassifierModelVersion)
-    return Error{"unsupported model version " + static_cast<std::string>(version.isInt() ? std::to_string(static_cast<int>(version)) : "?") +
+    return Error{"unsupported model version " +
+                 static_cast<std::string>(version.isInt() ? std::to_string(static_cast<int>(version)) : "?") +
                  " (this build reads version " + std::to_string(kClassifierModelVersion) + ")"};
   ClassifierModel m;
   if (!root["feature_set"].isString()) return Error{"missing 'feature_set'"};
   auto set = parse_feature_set(static_cast<std::string>(root["feature_set"]));
   if (!set) return set.error();
   m.features.set = *set;
-  for (auto [key, target] : {std::pair{"window", &m.features.window}, {"hough_angles", &m.features.hough_angles},
+  for (auto [key, target] : {std::pair{"window", &m.features.window},
+                             {"hough_angles", &m.features.hough_angles},
                              {"lbp_threshold", &m.features.lbp_threshold}}) {
     auto v = number(root, key);
     if (!v) return v.error();
     *target = static_cast<int>(*v);
   }
-  for (auto [key, target] : {std::pair{"canny_low", &m.features.canny_low}, {"canny_high", &m.features.canny_high}}) {
+  for (auto [key, target] :
+       {std::pair{"canny_low", &m.features.canny_low}, {"canny_high", &m.features.canny_high}}) {
     auto v = number(root, key);
     if (!v) return v.error();
     *target = *v;
@@ -102,8 +107,11 @@ Result<BuildingClassifier> BuildingClassifier::load(const std::filesystem::path&
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str().empty()) return Error{path.string() + ": empty file"};
+  if (text.str().rfind("%YAML", 0) != 0)
+    return Error{path.string() + ": not a model file (an OpenCV YAML file starts with '%YAML:1.0')"};
   try {
-    cv::FileStorage fs(text.str(), cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage fs(text.str(),
+                       cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) return Error{path.string() + ": not a YAML file OpenCV can read"};
     auto model = parse_model(fs);
     if (!model) return Error{path.string() + ": " + model.error().message};
@@ -128,16 +136,21 @@ Status BuildingClassifier::save(const std::filesystem::path& path) const {
     fs << "window" << m.features.window << "canny_low" << m.features.canny_low << "canny_high"
        << m.features.canny_high << "hough_angles" << m.features.hough_angles << "lbp_threshold"
        << m.features.lbp_threshold;
-    fs << "normalization" << "{";
+    fs << "normalization"
+       << "{";
     write_vector(fs, "offset", m.scaling.offset);
     write_vector(fs, "scale", m.scaling.scale);
     fs << "}";
-    fs << "platt" << "{" << "a" << m.platt.a << "b" << m.platt.b << "}";
+    fs << "platt"
+       << "{"
+       << "a" << m.platt.a << "b" << m.platt.b << "}";
     fs << "threshold" << m.threshold;
-    fs << "provenance" << "{";
+    fs << "provenance"
+       << "{";
     for (const auto& [key, value] : m.provenance) fs << key << value;
     fs << "}";
-    fs << "svm" << "{";
+    fs << "svm"
+       << "{";
     m.svm->write(fs);
     fs << "}";
     text = fs.releaseAndGetString();

@@ -8,7 +8,8 @@
 namespace lineloc {
 namespace {
 
-cv::Ptr<cv::ml::SVM> train_svm(const cv::Mat& samples, const cv::Mat& responses, const ClassifierTrainingOptions& o) {
+cv::Ptr<cv::ml::SVM> train_svm(const cv::Mat& samples, const cv::Mat& responses,
+                               const ClassifierTrainingOptions& o) {
   cv::Ptr<cv::ml::SVM> svm = cv::ml::SVM::create();
   svm->setType(cv::ml::SVM::C_SVC);
   svm->setKernel(cv::ml::SVM::RBF);
@@ -84,8 +85,8 @@ Result<TrainedClassifier> train_building_classifier(const std::vector<LabelledIm
   auto all = extract_labelled_windows(images, o.features, o.ignore_class,
                                       [&](int done, int total) { report_progress("features", done, total); });
   if (!all) return all.error();
-  const std::vector<int> picked = balanced_subsample(all->classes, o.building_class, o.max_windows, o.seed,
-                                                     o.tree_class, o.tree_weight);
+  const std::vector<int> picked =
+      balanced_subsample(all->classes, o.building_class, o.max_windows, o.seed, o.tree_class, o.tree_weight);
   std::vector<int> classes;
   std::map<int, int> available, sampled;
   for (int c : all->classes) ++available[c];
@@ -119,19 +120,23 @@ Result<TrainedClassifier> train_building_classifier(const std::vector<LabelledIm
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     std::mt19937 rng(o.seed + 1);
     std::shuffle(order.begin(), order.end(), rng);
-    for (std::size_t i = 0; i < order.size(); ++i) image_fold[static_cast<std::size_t>(order[i])] = static_cast<int>(i) % o.folds;
+    for (std::size_t i = 0; i < order.size(); ++i)
+      image_fold[static_cast<std::size_t>(order[i])] = static_cast<int>(i) % o.folds;
     for (int i = 0; i < n; ++i)
-      fold[static_cast<std::size_t>(i)] = image_fold[static_cast<std::size_t>(all->image[static_cast<std::size_t>(picked[static_cast<std::size_t>(i)])])];
+      fold[static_cast<std::size_t>(i)] = image_fold[static_cast<std::size_t>(
+          all->image[static_cast<std::size_t>(picked[static_cast<std::size_t>(i)])])];
   }
   std::vector<double> decision(static_cast<std::size_t>(n));
   for (int k = 0; k < o.folds; ++k) {
     std::vector<int> train, held;
     for (int i = 0; i < n; ++i) (fold[static_cast<std::size_t>(i)] == k ? held : train).push_back(i);
-    if (held.empty() || train.empty()) return Error{"cross-validation needs at least as many images as folds"};
+    if (held.empty() || train.empty())
+      return Error{"cross-validation needs at least as many images as folds"};
     cv::Ptr<cv::ml::SVM> svm = train_svm(rows_of(samples, train), rows_of(responses, train), o);
     cv::Mat d;
     building_decision(*svm, rows_of(samples, held), d);
-    for (std::size_t j = 0; j < held.size(); ++j) decision[static_cast<std::size_t>(held[j])] = d.at<float>(static_cast<int>(j));
+    for (std::size_t j = 0; j < held.size(); ++j)
+      decision[static_cast<std::size_t>(held[j])] = d.at<float>(static_cast<int>(j));
     report_progress("cross-validation", k + 1, o.folds);
   }
   std::vector<bool> positive;

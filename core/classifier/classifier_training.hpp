@@ -22,14 +22,14 @@ struct ClassifierTrainingOptions {
   double gamma = kReferenceGamma;  // on the normalized features (feature_scaling.hpp)
   // Training windows after subsampling. Bounds the training time and the support-vector count, hence the
   // classification time (every window is compared with every support vector).
-  int max_windows = 3000;
+  int max_windows = 6000;
   // The tree class's share of the non-building training windows is multiplied by this (hard negatives).
-  double tree_weight = 3.0;
+  double tree_weight = 10.0;
   int folds = 5;
   unsigned seed = 1;
   // The threshold maximizes cross-validated balanced accuracy among those calling at most this share of
   // tree windows building (when the training data has trees).
-  double max_tree_rate = 0.10;
+  double max_tree_rate = 0.08;
   std::map<std::string, std::string> provenance;  // copied into the model (e.g. the command line)
 };
 
@@ -37,9 +37,9 @@ Status validate(const ClassifierTrainingOptions& options);
 
 struct CrossValidationReport {
   int folds = 0;
-  int windows = 0;             // in the subsample
-  int available_windows = 0;   // labelled, not ignored, before subsampling
-  int support_vectors = 0;     // of the final SVM
+  int windows = 0;            // in the subsample
+  int available_windows = 0;  // labelled, not ignored, before subsampling
+  int support_vectors = 0;    // of the final SVM
   float threshold = 0.5f;
   bool tree_constraint_met = true;
   // Held-out figures at the threshold, each window weighted so that the classes count as often as they

@@ -21,7 +21,7 @@ struct LabelledImage {
 };
 
 struct LabelledWindows {
-  cv::Mat features;         // CV_32F, one row per window, unscaled
+  cv::Mat features;          // CV_32F, one row per window, unscaled
   std::vector<int> classes;  // the window's majority class
   std::vector<int> image;    // index of the image it came from
 };

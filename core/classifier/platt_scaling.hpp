@@ -18,6 +18,7 @@ struct PlattSigmoid {
 };
 
 // decisions[i] with positives[i] (true = building). Needs both classes present.
-Result<PlattSigmoid> fit_platt_sigmoid(const std::vector<double>& decisions, const std::vector<bool>& positives);
+Result<PlattSigmoid> fit_platt_sigmoid(const std::vector<double>& decisions,
+                                       const std::vector<bool>& positives);
 
 }  // namespace lineloc

@@ -29,7 +29,8 @@ Result<RbfDecision> RbfDecision::from_svm(const cv::ml::SVM& svm) {
     d.alpha_.at<float>(i) = static_cast<float>(-alpha64.at<double>(i));
   }
   d.norms_.create(d.vectors_.rows, 1, CV_32F);
-  for (int i = 0; i < d.vectors_.rows; ++i) d.norms_.at<float>(i) = static_cast<float>(d.vectors_.row(i).dot(d.vectors_.row(i)));
+  for (int i = 0; i < d.vectors_.rows; ++i)
+    d.norms_.at<float>(i) = static_cast<float>(d.vectors_.row(i).dot(d.vectors_.row(i)));
   d.rho_ = static_cast<float>(-rho);
   d.gamma_ = static_cast<float>(svm.getGamma());
   return d;

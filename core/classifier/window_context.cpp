@@ -21,13 +21,23 @@ struct Neighbourhood {
 // (3x3 and 9x9) and in the strips above and below it (what a tree crown or a facade continues into).
 const std::vector<Neighbourhood>& neighbourhoods() {
   static const std::vector<int> kAround = {
-      kLabL, kLabA, kLabB, kLabLStd, kGradientMean, kEdgeDensity, kHoughPeak, kEdgeDirVariance,
+      kLabL,
+      kLabA,
+      kLabB,
+      kLabLStd,
+      kGradientMean,
+      kEdgeDensity,
+      kHoughPeak,
+      kEdgeDirVariance,
       kOrientation0,      // horizontal edges (gradient near 0 deg)...
       kOrientation0 + 4,  // ...and vertical ones: facades are full of both
       kLbp0 + 9,          // non-uniform LBP: noise-like texture
       kLbp0 + 8,          // all neighbours brighter: dark spots (gaps between leaves, window panes)
-      kHoughFraction, kCoherence, kCoarseGradient};
-  static const std::vector<int> kStrip = {kLabL, kLabA, kLabB, kLabLStd, kGradientMean, kLbp0 + 9, kCoherence};
+      kHoughFraction,
+      kCoherence,
+      kCoarseGradient};
+  static const std::vector<int> kStrip = {kLabL,         kLabA,     kLabB,     kLabLStd,
+                                          kGradientMean, kLbp0 + 9, kCoherence};
   static const std::vector<Neighbourhood> kAll = {
       {"ctx3", -1, 1, -1, 1, kAround},
       {"ctx9", -4, 4, -4, 4, kAround},
@@ -64,7 +74,8 @@ void add_context_features(const cv::Mat& descriptors, cv::Size grid, cv::Mat out
     for (int d : h.descriptors) {
       cv::Mat& table = sums[static_cast<std::size_t>(d)];
       if (table.empty()) {
-        for (int i = 0; i < grid.area(); ++i) plane.at<float>(i / grid.width, i % grid.width) = descriptors.at<float>(i, d);
+        for (int i = 0; i < grid.area(); ++i)
+          plane.at<float>(i / grid.width, i % grid.width) = descriptors.at<float>(i, d);
         cv::integral(plane, table, CV_64F);
       }
       for (int gy = 0; gy < grid.height; ++gy) {

@@ -62,9 +62,9 @@ float hough_peak(const std::vector<cv::Point2f>& points, const HoughTable& table
 }  // namespace
 
 std::vector<std::string> descriptor_names() {
-  std::vector<std::string> n = {"chroma_r", "chroma_g",   "chroma_b",  "edge_density", "hough_peak",
-                                "edge_dir_variance", "lab_l", "lab_a", "lab_b", "lab_l_std",
-                                "lab_a_std", "lab_b_std", "gradient_mean"};
+  std::vector<std::string> n = {
+      "chroma_r", "chroma_g", "chroma_b",  "edge_density", "hough_peak", "edge_dir_variance", "lab_l",
+      "lab_a",    "lab_b",    "lab_l_std", "lab_a_std",    "lab_b_std",  "gradient_mean"};
   for (int i = 0; i < 8; ++i) n.push_back("orientation_" + std::to_string(i));
   for (int i = 0; i < 10; ++i) n.push_back("lbp_" + std::to_string(i));
   for (const char* name : {"hough_fraction", "coherence", "coarse_gradient"}) n.push_back(name);
@@ -128,7 +128,8 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
         float* f = out.ptr<float>(gr * grid.width + gc);
         const double n = static_cast<double>(w) * h;
         const double total = sum_bgr[0] + sum_bgr[1] + sum_bgr[2];
-        for (int k = 0; k < 3; ++k) f[kChromaR + k] = total > 0 ? static_cast<float>(sum_bgr[2 - k] / total) : 1 / 3.f;
+        for (int k = 0; k < 3; ++k)
+          f[kChromaR + k] = total > 0 ? static_cast<float>(sum_bgr[2 - k] / total) : 1 / 3.f;
         f[kEdgeDensity] = static_cast<float>(edges / n);
         f[kHoughPeak] = hough_peak(scratch.points, table, w, h, scratch.votes);
         // No or one edge pixel: the direction is undefined; call it fully spread (1) rather than aligned.
@@ -152,7 +153,8 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
             const int c = mid[x] + lbp_t;
             // Neighbours in circular order starting top-left.
             const int code = (up[xl] > c) | (up[x] > c) << 1 | (up[xr] > c) << 2 | (mid[xr] > c) << 3 |
-                             (down[xr] > c) << 4 | (down[x] > c) << 5 | (down[xl] > c) << 6 | (mid[xl] > c) << 7;
+                             (down[xr] > c) << 4 | (down[x] > c) << 5 | (down[xl] > c) << 6 |
+                             (mid[xl] > c) << 7;
             ++lbp[kLbpBins[code]];
             coarse += half[std::min(p.coarse.cols - 1, x / 2)];
           }
@@ -165,7 +167,8 @@ void compute_descriptors(const ImagePlanes& p, const FeatureOptions& options, cv
           f[kLabLStd + k] = static_cast<float>(std::sqrt(var) / 128.0);
         }
         f[kGradientMean] = static_cast<float>(std::log1p(magnitude / n));
-        for (int k = 0; k < 8; ++k) f[kOrientation0 + k] = magnitude > 0 ? static_cast<float>(orientation[k] / magnitude) : 0.125f;
+        for (int k = 0; k < 8; ++k)
+          f[kOrientation0 + k] = magnitude > 0 ? static_cast<float>(orientation[k] / magnitude) : 0.125f;
         for (int k = 0; k < 10; ++k) f[kLbp0 + k] = static_cast<float>(lbp[k] / n);
         f[kHoughFraction] = edges > 0 ? f[kHoughPeak] * static_cast<float>(std::max(w, h)) / edges : 0.f;
         const double trace = jxx + jyy;

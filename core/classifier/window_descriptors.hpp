@@ -11,7 +11,7 @@ namespace lineloc {
 
 // Column layout of the descriptor matrix. The first kPaperDescriptorCount are the paper's features.
 enum Descriptor : int {
-  kChromaR = 0,      // R / (R + G + B) over the window (ratio of sums: stable in dark windows)
+  kChromaR = 0,  // R / (R + G + B) over the window (ratio of sums: stable in dark windows)
   kChromaG,
   kChromaB,
   kEdgeDensity,      // Canny edge pixels / window pixels
@@ -26,9 +26,9 @@ enum Descriptor : int {
   kLabBStd,
   kGradientMean,  // log(1 + mean L1 Sobel magnitude)
   kOrientation0,  // 8 bins of unsigned gradient orientation over [0, 180) deg weighted by magnitude, sum 1
-  kLbp0 = kOrientation0 + 8,  // 10 bins of uniform LBP(8,1): 0..8 bright neighbours, 9 non-uniform; sum 1
+  kLbp0 = kOrientation0 + 8,    // 10 bins of uniform LBP(8,1): 0..8 bright neighbours, 9 non-uniform; sum 1
   kHoughFraction = kLbp0 + 10,  // Hough peak / edge pixels: how many edges lie on one line (facades) or not
-  kCoherence,       // structure-tensor coherence of all gradients, 0 (isotropic: foliage) .. 1 (one direction)
+  kCoherence,  // structure-tensor coherence of all gradients, 0 (isotropic: foliage) .. 1 (one direction)
   kCoarseGradient,  // log(1 + mean L1 Sobel magnitude at half resolution): texture scale, with kGradientMean
   kDescriptorCount,
 };
@@ -36,12 +36,12 @@ enum Descriptor : int {
 std::vector<std::string> descriptor_names();
 
 struct ImagePlanes {
-  const cv::Mat& bgr;    // CV_8UC3
-  const cv::Mat& grey;   // CV_8U
-  const cv::Mat& dx;     // CV_16S Sobel
-  const cv::Mat& dy;     // CV_16S Sobel
-  const cv::Mat& edges;  // CV_8U Canny, 255 = edge
-  const cv::Mat& lab;    // CV_8UC3, empty when only the paper's descriptors are needed
+  const cv::Mat& bgr;     // CV_8UC3
+  const cv::Mat& grey;    // CV_8U
+  const cv::Mat& dx;      // CV_16S Sobel
+  const cv::Mat& dy;      // CV_16S Sobel
+  const cv::Mat& edges;   // CV_8U Canny, 255 = edge
+  const cv::Mat& lab;     // CV_8UC3, empty when only the paper's descriptors are needed
   const cv::Mat& coarse;  // CV_16U L1 Sobel magnitude of the half-resolution grey image (with lab)
 };
 

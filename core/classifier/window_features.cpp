@@ -22,7 +22,8 @@ Result<FeatureSet> parse_feature_set(const std::string& name) {
 
 Status validate(const FeatureOptions& o) {
   if (o.window < 4 || o.window > 128) return Error{"window must be between 4 and 128 pixels"};
-  if (!(o.canny_low > 0 && o.canny_high >= o.canny_low)) return Error{"canny thresholds must be 0 < low <= high"};
+  if (!(o.canny_low > 0 && o.canny_high >= o.canny_low))
+    return Error{"canny thresholds must be 0 < low <= high"};
   if (o.hough_angles < 2 || o.hough_angles > 180) return Error{"hough_angles must be between 2 and 180"};
   if (o.lbp_threshold < 0 || o.lbp_threshold > 64) return Error{"lbp_threshold must be between 0 and 64"};
   return ok_status();
@@ -71,11 +72,13 @@ Status compute_window_features(const cv::Mat& bgr, const FeatureOptions& options
       const std::int16_t* gx = ws.half_dx.ptr<std::int16_t>(y);
       const std::int16_t* gy = ws.half_dy.ptr<std::int16_t>(y);
       std::uint16_t* m = ws.coarse.ptr<std::uint16_t>(y);
-      for (int x = 0; x < ws.half.cols; ++x) m[x] = static_cast<std::uint16_t>(std::abs(gx[x]) + std::abs(gy[x]));
+      for (int x = 0; x < ws.half.cols; ++x)
+        m[x] = static_cast<std::uint16_t>(std::abs(gx[x]) + std::abs(gy[x]));
     }
   }
   const cv::Mat none;
-  const ImagePlanes planes{bgr, ws.grey, ws.dx, ws.dy, ws.edges, extended ? ws.lab : none, extended ? ws.coarse : none};
+  const ImagePlanes planes{
+      bgr, ws.grey, ws.dx, ws.dy, ws.edges, extended ? ws.lab : none, extended ? ws.coarse : none};
 
   ws.base.create(grid.area(), kDescriptorCount, CV_32F);
   compute_descriptors(planes, options, ws.base);

@@ -22,7 +22,7 @@ enum class FeatureSet {
   kExtended,
 };
 
-const char* feature_set_name(FeatureSet set);                  // "paper" | "extended"
+const char* feature_set_name(FeatureSet set);                   // "paper" | "extended"
 Result<FeatureSet> parse_feature_set(const std::string& name);  // inverse of feature_set_name
 
 // Fixed parameters of the descriptors. They are part of a model: a model is only valid with the values it
@@ -30,10 +30,10 @@ Result<FeatureSet> parse_feature_set(const std::string& name);  // inverse of fe
 struct FeatureOptions {
   FeatureSet set = FeatureSet::kExtended;
   int window = 16;
-  double canny_low = 60.0;   // on 3x3 Sobel of the grey image (L1 magnitude)
+  double canny_low = 60.0;  // on 3x3 Sobel of the grey image (L1 magnitude)
   double canny_high = 150.0;
-  int hough_angles = 16;     // theta steps over [0, pi) of the per-window accumulator
-  int lbp_threshold = 4;     // grey levels a neighbour must exceed the centre by to count as brighter
+  int hough_angles = 16;  // theta steps over [0, pi) of the per-window accumulator
+  int lbp_threshold = 4;  // grey levels a neighbour must exceed the centre by to count as brighter
 };
 
 Status validate(const FeatureOptions& options);
