@@ -1,7 +1,11 @@
 // `lineloc classify`: the building mask of one image (255 where the window is building) and, on request, an
 // overlay a person can judge.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -17,7 +21,27 @@ namespace {
 
 struct ClassifyArgs {
   std::string image, model, out, overlay;
+  int timing_runs = 0;
 };
+
+// Median wall time of `runs` classifications of one image with a reused workspace (the run-time case).
+Status print_timing(const BuildingClassifier& classifier, const cv::Mat& image, int runs) {
+  ClassifierWorkspace workspace;
+  cv::Mat probability;
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    if (Status s = classifier.classify(image, probability, workspace); !s) return s;
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf(
+      "classify %dx%d: median %.1f ms, min %.1f ms over %d runs (%d windows, %d support vectors, %d "
+      "threads)\n",
+      image.cols, image.rows, ms[ms.size() / 2], ms.front(), runs, probability.rows * probability.cols,
+      classifier.support_vectors(), cv::getNumThreads());
+  return ok_status();
+}
 
 Status write_png(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> png;
@@ -66,6 +90,12 @@ int run_classify(const ClassifyArgs& args) {
     std::cerr << "lineloc: " << args.image << ": " << s.error().message << "\n";
     return 1;
   }
+  if (args.timing_runs > 0) {
+    if (Status s = print_timing(*classifier, *image, args.timing_runs); !s) {
+      std::cerr << "lineloc: " << args.image << ": " << s.error().message << "\n";
+      return 1;
+    }
+  }
   const int w = classifier->window();
   cv::Mat mask(image->size(), CV_8U);
   for (int y = 0; y < mask.rows; ++y) {
@@ -97,6 +127,9 @@ void register_classify_command(CLI::App& app, CommandContext& ctx) {
       ->required();
   cmd->add_option("--out", args->out, "mask PNG to write, the image's size")->required();
   cmd->add_option("--overlay", args->overlay, "also write the image with windows tinted by P(building)");
+  cmd->add_option("--time", args->timing_runs,
+                  "also classify the image N more times and print the median time")
+      ->check(CLI::Range(1, 1000));
   cmd->callback([args, &ctx] { ctx.exit_code = run_classify(*args); });
 }
 

@@ -47,6 +47,7 @@ class BuildingClassifier {
   int window() const { return model_.features.window; }
   float threshold() const { return model_.threshold; }
   const ClassifierModel& model() const { return model_; }
+  int support_vectors() const { return decision_.support_vectors(); }
 
   // P(building) per window of a BGR CV_8UC3 image: CV_32F, rows = ceil(h / window), cols = ceil(w /
   // window) (edge windows cover what is left). Deterministic. The overload without a workspace allocates
