@@ -22,5 +22,8 @@ void register_ptu_command(CLI::App& app, CommandContext& ctx);     // ptu (Biclo
 void register_odom_command(CLI::App& app, CommandContext& ctx);    // odom (CAN wheel odometry)
 void register_disparity_command(CLI::App& app, CommandContext& ctx);    // disparity (stereo pair -> PFM)
 void register_stereo_eval_command(CLI::App& app, CommandContext& ctx);  // stereo-eval (Middlebury score)
+void register_train_classifier_command(CLI::App& app, CommandContext& ctx);  // train-classifier
+void register_classify_command(CLI::App& app, CommandContext& ctx);          // classify (building mask)
+void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
 
 }  // namespace lineloc::tools

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   lineloc::tools::register_odom_command(app, ctx);
   lineloc::tools::register_disparity_command(app, ctx);
   lineloc::tools::register_stereo_eval_command(app, ctx);
+  lineloc::tools::register_train_classifier_command(app, ctx);
+  lineloc::tools::register_classify_command(app, ctx);
+  lineloc::tools::register_eval_classifier_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
