@@ -20,5 +20,6 @@ void register_probe_command(CLI::App& app, CommandContext& ctx);   // probe (dev
 void register_camera_command(CLI::App& app, CommandContext& ctx);  // camera (grab frames through the decoder)
 void register_ptu_command(CLI::App& app, CommandContext& ctx);     // ptu (Biclops pan-tilt head)
 void register_odom_command(CLI::App& app, CommandContext& ctx);    // odom (CAN wheel odometry)
+void register_calibrate_command(CLI::App& app, CommandContext& ctx);  // calibrate (chessboard stereo)
 
 }  // namespace lineloc::tools

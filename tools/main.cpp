@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   lineloc::tools::register_camera_command(app, ctx);
   lineloc::tools::register_ptu_command(app, ctx);
   lineloc::tools::register_odom_command(app, ctx);
+  lineloc::tools::register_calibrate_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
