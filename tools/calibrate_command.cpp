@@ -83,7 +83,8 @@ Result<calib::CalibrationOptions> options_from(const CalibrateArgs& args) {
   Result<cv::Size> board = calib::parse_board_size(args.board);
   if (!board) return Error{"--" + board.error().message};
   o.board_size = *board;
-  if (!(args.square > 0)) return Error{"--square " + fixed(args.square, 4) + ": must be a positive length in metres"};
+  if (!(args.square > 0))
+    return Error{"--square " + fixed(args.square, 4) + ": must be a positive length in metres"};
   o.square_size = args.square;
   if (args.finder == "classic")
     o.corner_finder = calib::CornerFinder::kClassic;
@@ -111,8 +112,9 @@ Result<Detected> detect_all(const std::vector<calib::ImagePair>& pairs, const ca
     Result<cv::Mat> right = read_image(pairs[i].right);
     if (!right) return right.error();
     if (left->size() != right->size()) {
-      return Error{pairs[i].left.string() + " is " + size_text(left->size()) + " but " + pairs[i].right.string() +
-                   " is " + size_text(right->size()) + ": left/right size mismatch"};
+      return Error{pairs[i].left.string() + " is " + size_text(left->size()) + " but " +
+                   pairs[i].right.string() + " is " + size_text(right->size()) +
+                   ": left/right size mismatch"};
     }
     if (i == 0) d.image_size = left->size();
     d.detections.push_back(calib::detect_pair(pair_name(pairs[i]), *left, *right, d.image_size, o));
@@ -131,8 +133,8 @@ void print_report(const calib::StereoCalibration& c, const std::vector<calib::Pa
             << " px; each camera alone: left " << fixed(c.left_rms, 4) << ", right " << fixed(c.right_rms, 4)
             << ")\n";
   std::cout << "baseline: " << fixed(cam.baseline(), 5) << " m (square " << o.square_size
-            << " m; the baseline scales with it), T = [" << fixed(cam.T[0], 5) << ", " << fixed(cam.T[1], 5) << ", "
-            << fixed(cam.T[2], 5) << "]\n";
+            << " m; the baseline scales with it), T = [" << fixed(cam.T[0], 5) << ", " << fixed(cam.T[1], 5)
+            << ", " << fixed(cam.T[2], 5) << "]\n";
   for (int k = 0; k < 2; ++k) {
     const cv::Matx33d& K = k == 0 ? cam.K1 : cam.K2;
     std::cout << (k == 0 ? "left:  " : "right: ") << "fx " << fixed(K(0, 0), 2) << " fy " << fixed(K(1, 1), 2)
@@ -140,8 +142,8 @@ void print_report(const calib::StereoCalibration& c, const std::vector<calib::Pa
   }
   std::cout << "per-view errors (px):\n  left    right   rms     view\n";
   for (const calib::ViewReport& v : c.views) {
-    std::cout << "  " << fixed(v.left_px, 4) << "  " << fixed(v.right_px, 4) << "  " << fixed(v.rms_px, 4) << "  "
-              << v.name << (v.used ? "" : "  (rejected)") << "\n";
+    std::cout << "  " << fixed(v.left_px, 4) << "  " << fixed(v.right_px, 4) << "  " << fixed(v.rms_px, 4)
+              << "  " << v.name << (v.used ? "" : "  (rejected)") << "\n";
   }
   int rejected = 0;
   for (const calib::PairDetection& d : detections) rejected += d.view ? 0 : 1;
@@ -193,8 +195,9 @@ int run_calibrate(const CalibrateArgs& args) {
   if (!options) return fail(kBadInput, options.error().message);
   const calib::CalibrationOptions& o = *options;
   if (o.board_size.width % 2 == o.board_size.height % 2) {
-    std::cerr << "lineloc calibrate: warning: a " << args.board
-              << " board looks the same turned by 180 degrees; left and right may disagree on its corner order\n";
+    std::cerr
+        << "lineloc calibrate: warning: a " << args.board
+        << " board looks the same turned by 180 degrees; left and right may disagree on its corner order\n";
   }
   const std::optional<StereoPair> pair = parse_stereo_pair(args.pair);
   if (!pair) return fail(kBadInput, "--pair '" + args.pair + "': expected wide or narrow");
@@ -203,8 +206,9 @@ int run_calibrate(const CalibrateArgs& args) {
   Result<std::vector<fs::path>> right = expand("--right", args.right_glob);
   if (!right) return fail(kBadInput, right.error().message);
   Result<calib::ImagePairing> pairing = calib::pair_images(*left, *right);
-  if (!pairing) return fail(kBadInput, "--left '" + args.left_glob + "', --right '" + args.right_glob + "': " +
-                                           pairing.error().message);
+  if (!pairing)
+    return fail(kBadInput, "--left '" + args.left_glob + "', --right '" + args.right_glob +
+                               "': " + pairing.error().message);
   std::cout << "pairs: " << pairing->pairs.size() << ", matched " << to_string(pairing->method) << "\n";
 
   Result<Detected> detected = detect_all(pairing->pairs, o);
@@ -222,19 +226,22 @@ int run_calibrate(const CalibrateArgs& args) {
     std::string why = c.error().message;
     for (const calib::PairDetection& d : detected->detections)
       if (!d.view) why += "\n  " + d.name + ": " + d.rejection;
-    if (!args.show_corners.empty()) (void)write_pictures(args.show_corners, pairing->pairs, detected->detections, nullptr, o);
+    if (!args.show_corners.empty())
+      (void)write_pictures(args.show_corners, pairing->pairs, detected->detections, nullptr, o);
     return fail(kBadInput, why);
   }
   c->camera.pair = *pair;
   std::cout << "calibrated in " << fixed(seconds_since(calib_started), 2) << " s, " << c->rounds
-            << (c->rounds == 1 ? " round" : " rounds") << ", image size " << size_text(detected->image_size) << "\n";
+            << (c->rounds == 1 ? " round" : " rounds") << ", image size " << size_text(detected->image_size)
+            << "\n";
   print_report(*c, detected->detections, o);
   if (!args.show_corners.empty()) {
     if (Status s = write_pictures(args.show_corners, pairing->pairs, detected->detections, &*c, o); !s)
       return fail(kRuntimeFailure, s.error().message);
     std::cout << "corner pictures: " << args.show_corners << "\n";
   }
-  if (Status s = write_camera_description(args.out, c->camera); !s) return fail(kRuntimeFailure, s.error().message);
+  if (Status s = write_camera_description(args.out, c->camera); !s)
+    return fail(kRuntimeFailure, s.error().message);
   std::cout << "wrote " << args.out << " (" << fixed(seconds_since(started), 2) << " s in all)\n";
   return kOk;
 }
@@ -243,17 +250,21 @@ int run_calibrate(const CalibrateArgs& args) {
 
 void register_calibrate_command(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<CalibrateArgs>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "chessboard stereo calibration -> camera.yaml (calibration part)");
-  cmd->add_option("--left", args->left_glob, "glob of the left (camera 1) images, quoted, e.g. 'calib/left*.jpg'")
+  CLI::App* cmd =
+      app.add_subcommand("calibrate", "chessboard stereo calibration -> camera.yaml (calibration part)");
+  cmd->add_option("--left", args->left_glob,
+                  "glob of the left (camera 1) images, quoted, e.g. 'calib/left*.jpg'")
       ->required();
   cmd->add_option("--right", args->right_glob, "glob of the right images")->required();
   cmd->add_option("--board", args->board, "inner corners WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--square", args->square, "side of one square in metres (T and the baseline scale with it)")
       ->required();
   cmd->add_option("--out", args->out, "the camera description to write (YAML)")->required();
-  cmd->add_option("--pair", args->pair, "which XB3 pair the images are from: wide | narrow")->capture_default_str();
+  cmd->add_option("--pair", args->pair, "which XB3 pair the images are from: wide | narrow")
+      ->capture_default_str();
   cmd->add_option("--show-corners", args->show_corners, "write a picture of the corners of each pair to DIR");
-  cmd->add_option("--finder", args->finder, "sb (findChessboardCornersSB) | classic (findChessboardCorners + cornerSubPix)")
+  cmd->add_option("--finder", args->finder,
+                  "sb (findChessboardCornersSB) | classic (findChessboardCorners + cornerSubPix)")
       ->capture_default_str();
   cmd->add_flag("--fix-intrinsics", args->fix_intrinsics,
                 "stereoCalibrate keeps each camera's own intrinsics (default: refines them jointly)");

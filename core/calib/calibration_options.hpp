@@ -21,7 +21,7 @@ enum class CornerFinder {
 };
 
 struct CalibrationOptions {
-  cv::Size board_size{9, 6};  // inner corners per row (width) and per column (height)
+  cv::Size board_size{9, 6};   // inner corners per row (width) and per column (height)
   double square_size = 0.025;  // metres: the baseline and T scale with it
   CornerFinder corner_finder = CornerFinder::kSectorBased;
   // cornerSubPix half window (the sample's 11 gives a 23x23 window), capped per image at half the smallest
@@ -32,8 +32,9 @@ struct CalibrationOptions {
   // Joint refinement is the default: it minimizes the same reprojection error over both cameras with more
   // freedom, so its RMS is never above the fixed-intrinsics one (0.279 vs 0.281 px on the OpenCV pairs);
   // the per-camera solutions it starts from keep it from wandering. Both figures are reported.
-  // true: cv::stereoCalibrate refines both cameras' intrinsics with the extrinsics (CALIB_USE_INTRINSIC_GUESS),
-  // false: it keeps the per-camera intrinsics fixed (CALIB_FIX_INTRINSIC) and only solves R, T.
+  // true: cv::stereoCalibrate refines both cameras' intrinsics with the extrinsics
+  // (CALIB_USE_INTRINSIC_GUESS), false: it keeps the per-camera intrinsics fixed (CALIB_FIX_INTRINSIC) and
+  // only solves R, T.
   bool refine_intrinsics = true;
   // A view is rejected when its stereo RMS error exceeds outlier_factor x the median of the used views AND
   // outlier_floor_px (so near-perfect data does not reject views over hundredths of a pixel); the rest is

@@ -23,7 +23,8 @@ double smallest_spacing(const std::vector<cv::Point2f>& corners, cv::Size board)
   for (int r = 0; r < board.height; ++r) {
     for (int c = 0; c < board.width; ++c) {
       const cv::Point2f& p = corners[static_cast<std::size_t>(r * board.width + c)];
-      if (c + 1 < board.width) best = std::min(best, cv::norm(p - corners[static_cast<std::size_t>(r * board.width + c + 1)]));
+      if (c + 1 < board.width)
+        best = std::min(best, cv::norm(p - corners[static_cast<std::size_t>(r * board.width + c + 1)]));
       if (r + 1 < board.height)
         best = std::min(best, cv::norm(p - corners[static_cast<std::size_t>((r + 1) * board.width + c)]));
     }
@@ -79,8 +80,9 @@ PairDetection detect_pair(const std::string& name, const cv::Mat& left, const cv
   d.left_corners = find_chessboard(left, options);
   d.right_corners = find_chessboard(right, options);
   if (!d.left_corners || !d.right_corners) {
-    const char* where = !d.left_corners && !d.right_corners ? "either image" : !d.left_corners ? "the left image"
-                                                                                              : "the right image";
+    const char* where = !d.left_corners && !d.right_corners ? "either image"
+                        : !d.left_corners                   ? "the left image"
+                                                            : "the right image";
     d.rejection = std::string("board ") + size_text(options.board_size) + " not found in " + where;
     return d;
   }
@@ -104,7 +106,8 @@ cv::Mat draw_pair_corners(const cv::Mat& left, const cv::Mat& right, const PairD
   r.copyTo(picture(cv::Rect(l.cols, strip, r.cols, r.rows)));
   const cv::Scalar colour = detection.view ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255);
   cv::putText(picture, caption, cv::Point(static_cast<int>(8 * scale), static_cast<int>(21 * scale)),
-              cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, colour, std::max(1, static_cast<int>(scale)), cv::LINE_AA);
+              cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, colour, std::max(1, static_cast<int>(scale)),
+              cv::LINE_AA);
   return picture;
 }
 

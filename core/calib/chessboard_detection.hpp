@@ -13,13 +13,14 @@ namespace lineloc::calib {
 
 // The board's inner corners, row by row as chessboard_object_points orders them, to sub-pixel accuracy;
 // nullopt when the whole board is not found. `image` is 8-bit grey or BGR.
-std::optional<std::vector<cv::Point2f>> find_chessboard(const cv::Mat& image, const CalibrationOptions& options);
+std::optional<std::vector<cv::Point2f>> find_chessboard(const cv::Mat& image,
+                                                        const CalibrationOptions& options);
 
 // One stereo pair as the calibration sees it.
 struct CalibrationView {
-  std::string name;                 // for reports, e.g. "left01.jpg + right01.jpg"
-  std::vector<cv::Point2f> left;    // corners in the left image (camera 1)
-  std::vector<cv::Point2f> right;   // the same corners, same order, in the right image
+  std::string name;                // for reports, e.g. "left01.jpg + right01.jpg"
+  std::vector<cv::Point2f> left;   // corners in the left image (camera 1)
+  std::vector<cv::Point2f> right;  // the same corners, same order, in the right image
 };
 
 // Detection outcome of one pair: a view, or the reason the pair cannot be one.
@@ -27,7 +28,7 @@ struct PairDetection {
   std::string name;
   std::optional<CalibrationView> view;
   std::optional<std::vector<cv::Point2f>> left_corners, right_corners;  // for pictures, even when rejected
-  std::string rejection;  // empty when `view` is set
+  std::string rejection;                                                // empty when `view` is set
 };
 
 // Finds the board in both images of a pair. Rejected (with the reason) when the two images differ in size,

@@ -8,7 +8,8 @@ namespace lineloc::calib {
 namespace {
 
 // Number -> path, or nullopt when a name has no number or two names share one.
-std::optional<std::map<long long, std::filesystem::path>> by_number(const std::vector<std::filesystem::path>& paths) {
+std::optional<std::map<long long, std::filesystem::path>> by_number(
+    const std::vector<std::filesystem::path>& paths) {
   std::map<long long, std::filesystem::path> out;
   for (const auto& p : paths) {
     const std::optional<long long> n = file_number(p);
@@ -34,7 +35,8 @@ std::optional<long long> file_number(const std::filesystem::path& path) {
   return std::stoll(stem.substr(begin, end - begin));
 }
 
-Result<ImagePairing> pair_images(std::vector<std::filesystem::path> left, std::vector<std::filesystem::path> right) {
+Result<ImagePairing> pair_images(std::vector<std::filesystem::path> left,
+                                 std::vector<std::filesystem::path> right) {
   if (left.size() != right.size()) {
     return Error{std::to_string(left.size()) + " left and " + std::to_string(right.size()) +
                  " right images: the counts must match"};

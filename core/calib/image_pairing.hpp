@@ -29,6 +29,7 @@ struct ImagePairing {
 std::optional<long long> file_number(const std::filesystem::path& path);
 
 // Pairs the two lists. Errors (counts differ; a number on one side only) name the files involved.
-Result<ImagePairing> pair_images(std::vector<std::filesystem::path> left, std::vector<std::filesystem::path> right);
+Result<ImagePairing> pair_images(std::vector<std::filesystem::path> left,
+                                 std::vector<std::filesystem::path> right);
 
 }  // namespace lineloc::calib

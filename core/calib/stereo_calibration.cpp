@@ -45,7 +45,8 @@ Result<Fit> fit(const std::vector<CalibrationView>& views, const std::vector<std
   Fit f;
   try {
     std::vector<cv::Mat> rvecs, tvecs;
-    f.left_rms = cv::calibrateCamera(object, left, image_size, f.K1, f.D1, rvecs, tvecs, o.camera_flags, criteria);
+    f.left_rms =
+        cv::calibrateCamera(object, left, image_size, f.K1, f.D1, rvecs, tvecs, o.camera_flags, criteria);
     f.right_rms =
         cv::calibrateCamera(object, right, image_size, f.K2, f.D2, rvecs, tvecs, o.camera_flags, criteria);
     // The other mode first, on copies, so the chosen one below is what is returned.
@@ -53,8 +54,8 @@ Result<Fit> fit(const std::vector<CalibrationView>& views, const std::vector<std
     f.alternative_rms = cv::stereoCalibrate(object, left, right, k1, d1, k2, d2, image_size, r, t, e, fm,
                                             stereo_flags(o, !o.refine_intrinsics), criteria);
     cv::Mat per_view;
-    f.stereo_rms = cv::stereoCalibrate(object, left, right, f.K1, f.D1, f.K2, f.D2, image_size, f.R, f.T, e, fm,
-                                       per_view, stereo_flags(o, o.refine_intrinsics), criteria);
+    f.stereo_rms = cv::stereoCalibrate(object, left, right, f.K1, f.D1, f.K2, f.D2, image_size, f.R, f.T, e,
+                                       fm, per_view, stereo_flags(o, o.refine_intrinsics), criteria);
     per_view.convertTo(per_view, CV_64F);
     for (int v = 0; v < per_view.rows; ++v) {
       f.left_px.push_back(per_view.at<double>(v, 0));
@@ -100,8 +101,9 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<CalibrationView>& v
   const auto corners = static_cast<std::size_t>(options.board_size.area());
   for (const CalibrationView& v : views) {
     if (v.left.size() != corners || v.right.size() != corners) {
-      return Error{v.name + ": " + std::to_string(v.left.size()) + " left and " + std::to_string(v.right.size()) +
-                   " right corners, the board has " + std::to_string(corners)};
+      return Error{v.name + ": " + std::to_string(v.left.size()) + " left and " +
+                   std::to_string(v.right.size()) + " right corners, the board has " +
+                   std::to_string(corners)};
     }
   }
   if (views.size() < static_cast<std::size_t>(options.min_views)) {
@@ -153,8 +155,9 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<CalibrationView>& v
       r.used = false;
       const bool floor = limit > options.outlier_factor * med;
       r.rejection = "reprojection error " + px(r.rms_px) + " above " + number(options.outlier_factor) +
-                    " x the median " + px(med) + (floor ? " and the floor " + px(options.outlier_floor_px) : "") +
-                    " (round " + std::to_string(round + 1) + ")";
+                    " x the median " + px(med) +
+                    (floor ? " and the floor " + px(options.outlier_floor_px) : "") + " (round " +
+                    std::to_string(round + 1) + ")";
     }
     used = std::move(keep);
   }

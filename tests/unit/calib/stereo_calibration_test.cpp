@@ -31,8 +31,8 @@ CalibrationOptions board_options() {
 }
 
 // Views of `rig` with Gaussian corner noise of `sigma` pixels.
-std::vector<CalibrationView> synthetic_views(const Rig& rig, const CalibrationOptions& o, int count, double sigma,
-                                             uint64_t seed) {
+std::vector<CalibrationView> synthetic_views(const Rig& rig, const CalibrationOptions& o, int count,
+                                             double sigma, uint64_t seed) {
   const std::vector<BoardPose> poses = testing::board_poses(rig, o, count, 1.2, 2.5, seed);
   const std::vector<cv::Point3f> board = chessboard_object_points(o);
   cv::RNG rng(seed + 1);
@@ -47,7 +47,8 @@ std::vector<CalibrationView> synthetic_views(const Rig& rig, const CalibrationOp
   return views;
 }
 
-void expect_intrinsics_near(const cv::Matx33d& got, const cv::Matx33d& truth, double focal_tol, double centre_tol) {
+void expect_intrinsics_near(const cv::Matx33d& got, const cv::Matx33d& truth, double focal_tol,
+                            double centre_tol) {
   EXPECT_NEAR(got(0, 0), truth(0, 0), focal_tol);
   EXPECT_NEAR(got(1, 1), truth(1, 1), focal_tol);
   EXPECT_NEAR(got(0, 2), truth(0, 2), centre_tol);
@@ -157,7 +158,8 @@ TEST(StereoCalibration, CornerCountMismatchNamesTheView) {
   views[2].right.pop_back();
   auto c = calibrate_stereo(views, rig.image_size, o);
   ASSERT_FALSE(c.ok());
-  EXPECT_NE(c.error().message.find("view2: 54 left and 53 right corners, the board has 54"), std::string::npos)
+  EXPECT_NE(c.error().message.find("view2: 54 left and 53 right corners, the board has 54"),
+            std::string::npos)
       << c.error().message;
 }
 

@@ -69,13 +69,15 @@ inline std::vector<BoardPose> board_poses(const Rig& rig, const CalibrationOptio
     cv::Matx33d rb;
     cv::Rodrigues(rvec, rb);
     // Board centre at a random place in the view, at depth z.
-    const double u = rng.uniform(0.2, 0.8) * rig.image_size.width, v = rng.uniform(0.2, 0.8) * rig.image_size.height;
+    const double u = rng.uniform(0.2, 0.8) * rig.image_size.width,
+                 v = rng.uniform(0.2, 0.8) * rig.image_size.height;
     const cv::Vec3d centre((u - rig.K1(0, 2)) / rig.K1(0, 0) * z, (v - rig.K1(1, 2)) / rig.K1(1, 1) * z, z);
     const BoardPose p{rvec, centre - rb * cv::Vec3d(w / 2, h / 2, 0)};
     bool inside = true;
     for (const auto& pts : {project_left(rig, outline, p), project_right(rig, outline, p)}) {
       for (const cv::Point2f& q : pts) {
-        inside = inside && q.x > 10 && q.y > 10 && q.x < rig.image_size.width - 10 && q.y < rig.image_size.height - 10;
+        inside = inside && q.x > 10 && q.y > 10 && q.x < rig.image_size.width - 10 &&
+                 q.y < rig.image_size.height - 10;
       }
     }
     if (inside) poses.push_back(p);
@@ -99,16 +101,18 @@ inline cv::Mat render_board(const Rig& rig, const CalibrationOptions& o, const B
   cv::Mat texture((rows + 2) * kSquarePx, (cols + 2) * kSquarePx, CV_8U, cv::Scalar(235));
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < cols; ++i)
-      if ((i + j) % 2 == 0) texture(cv::Rect((i + 1) * kSquarePx, (j + 1) * kSquarePx, kSquarePx, kSquarePx)) = 25;
+      if ((i + j) % 2 == 0)
+        texture(cv::Rect((i + 1) * kSquarePx, (j + 1) * kSquarePx, kSquarePx, kSquarePx)) = 25;
   // Texture pixel centre (u, v) -> board metres; inner corner (0, 0) sits at texture edge 2 * kSquarePx.
   const double m = o.square_size / kSquarePx;
-  const cv::Matx33d texture_to_board(m, 0, 0.5 * m - 2 * o.square_size, 0, m, 0.5 * m - 2 * o.square_size, 0, 0, 1);
+  const cv::Matx33d texture_to_board(m, 0, 0.5 * m - 2 * o.square_size, 0, m, 0.5 * m - 2 * o.square_size, 0,
+                                     0, 1);
   cv::Matx33d rb;
   cv::Rodrigues(pose.rvec, rb);
   const cv::Matx33d rc = R * rb;
   const cv::Vec3d tc = R * pose.tvec + T;
-  const cv::Matx33d board_to_image = K * cv::Matx33d(rc(0, 0), rc(0, 1), tc[0], rc(1, 0), rc(1, 1), tc[1], rc(2, 0),
-                                                      rc(2, 1), tc[2]);
+  const cv::Matx33d board_to_image =
+      K * cv::Matx33d(rc(0, 0), rc(0, 1), tc[0], rc(1, 0), rc(1, 1), tc[1], rc(2, 0), rc(2, 1), tc[2]);
   // Output pixel x is the mean of supersampled pixels kSuper x .. kSuper x + kSuper - 1.
   const double c = (kSuper - 1) / 2.0;
   const cv::Matx33d super(kSuper, 0, c, 0, kSuper, c, 0, 0, 1);
