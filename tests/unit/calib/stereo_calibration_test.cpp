@@ -110,7 +110,8 @@ TEST(StereoCalibration, DropsACorruptedViewAndRecalibrates) {
   EXPECT_NE(c->views[5].rejection.find("reprojection error"), std::string::npos) << c->views[5].rejection;
   EXPECT_GT(c->views[5].right_px, 5 * c->views[5].left_px);
   for (std::size_t i = 0; i < c->views.size(); ++i) {
-    if (i != 5) EXPECT_TRUE(c->views[i].used) << c->views[i].name << ": " << c->views[i].rejection;
+    if (i == 5) continue;
+    EXPECT_TRUE(c->views[i].used) << c->views[i].name << ": " << c->views[i].rejection;
   }
   EXPECT_LT(c->rms, 0.15);
   expect_intrinsics_near(c->camera.K2, rig.K2, 2.5, 2.5);
