@@ -25,5 +25,6 @@ void register_stereo_eval_command(CLI::App& app, CommandContext& ctx);  // stere
 void register_train_classifier_command(CLI::App& app, CommandContext& ctx);  // train-classifier
 void register_classify_command(CLI::App& app, CommandContext& ctx);          // classify (building mask)
 void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
+void register_calibrate_command(CLI::App& app, CommandContext& ctx);  // calibrate (chessboard stereo)
 
 }  // namespace lineloc::tools
