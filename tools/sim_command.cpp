@@ -11,10 +11,12 @@
 #include <optional>
 #include <string>
 
+#include "core/camera/camera_description.hpp"
 #include "core/map/map_yaml.hpp"
 #include "sim/session/session_output.hpp"
 #include "sim/session/simulated_session.hpp"
 #include "tools/commands.hpp"
+#include "tools/default_paths.hpp"
 #include "tools/progress_bar.hpp"
 
 namespace lineloc::tools {
@@ -40,8 +42,38 @@ struct SimArgs {
   std::string trees = "on";
   bool no_classifier = false;
   std::optional<int> kidnap;
+  bool frames = false;
+  std::string camera;
+  bool labels = false;
+  bool debug_images = false;
   sim::SimOptions options;
 };
+
+// The shipped simulated XB3 beside the default map: <data>/maps/campus.yaml -> <data>/cameras/xb3_sim.yaml.
+std::string default_camera_path() {
+  return (default_map_path().parent_path().parent_path() / "cameras" / "xb3_sim.yaml").string();
+}
+
+// --frames: reads and checks the camera description up front, so a bad one fails before any work.
+int setup_frames(SimArgs& args) {
+  sim::FrameOptions& f = args.options.frames;
+  if (!args.frames) {
+    if (args.labels || args.debug_images || !args.camera.empty()) {
+      return fail(kBadInput, "--camera, --labels and --debug-images need --frames");
+    }
+    return kOk;
+  }
+  const std::string path = args.camera.empty() ? default_camera_path() : args.camera;
+  Result<CameraDescription> camera = read_camera_description(path);
+  if (!camera) return fail(kBadInput, camera.error().message);
+  if (Status st = sim::check_renderable(*camera, path); !st) return fail(kBadInput, st.error().message);
+  f.enabled = true;
+  f.camera = std::move(*camera);
+  f.camera_source = path;
+  f.labels = args.labels;
+  f.debug_images = args.debug_images;
+  return kOk;
+}
 
 int run_sim(SimArgs& args) {
   using Clock = std::chrono::steady_clock;
@@ -52,6 +84,7 @@ int run_sim(SimArgs& args) {
   o.world.trees.enabled = args.trees == "on";
   o.write_classifier = !args.no_classifier;
   o.drive.kidnap_before_scan = args.kidnap;
+  if (const int code = setup_frames(args); code != kOk) return code;
   if (Status st = sim::check_sim_options(o); !st) return fail(kBadInput, st.error().message);
   std::error_code ec;
   if (std::filesystem::exists(args.out, ec) && (!std::filesystem::is_directory(args.out, ec) ||
@@ -69,7 +102,12 @@ int run_sim(SimArgs& args) {
   Result<sim::SimulatedSession> session = sim::plan_session(*map, o);
   if (!session) return fail(kBadInput, args.map + ": " + session.error().message);
 
-  ProgressBar bar("lineloc sim: scans");
+  if (o.frames.enabled) {
+    std::cerr << "lineloc sim: rendering " << o.scan.pans_deg.size() << " raw frames per scan ("
+              << o.frames.camera->image_size.width << "x" << o.frames.camera->image_size.height
+              << ", 3 sensors) from " << o.frames.camera_source << "\n";
+  }
+  ProgressBar bar(o.frames.enabled ? "lineloc sim: scans and frames" : "lineloc sim: scans");
   auto written =
       sim::write_simulated_session(*session, args.out, args.force, [&](std::size_t done, std::size_t total) {
         bar.update(static_cast<int>(done), static_cast<int>(total));
@@ -88,6 +126,9 @@ int run_sim(SimArgs& args) {
   std::cout << "wrote " << args.out << " in " << fixed(seconds, 1) << " s\n"
             << "  scans: " << pts.size() << ", points per scan: mean " << fixed(mean, 0) << " (min " << *lo
             << ", max " << *hi << ")" << (o.write_classifier ? "" : ", no building field") << "\n"
+            << (o.frames.enabled ? "  frames: " + std::to_string(written->frames) + " raw RGB8 frames" +
+                                       (o.frames.labels ? " with labels" : "") + "\n"
+                                 : std::string())
             << "  route: " << fixed(s.run.route_length, 1) << " m driven, "
             << fixed(s.run.groundtruth.back().t - s.run.groundtruth.front().t, 1) << " s\n"
             << "  world: " << s.world.buildings.size() << " buildings, " << s.world.free_walls.size()
@@ -177,6 +218,15 @@ void register_sim_command(CLI::App& app, CommandContext& ctx) {
                   "fraction of buildings missing from map.yaml")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag(
+      "--frames", args->frames,
+      "also render raw XB3 frames per scan (six pan stops, tilt 20 deg, from the true pose): frames/, "
+      "frames.txt with the measured pan-tilt angles, camera.yaml");
+  cmd->add_option("--camera", args->camera,
+                  "camera description to render with (default: the shipped config/cameras/xb3_sim.yaml)");
+  cmd->add_flag("--labels", args->labels, "with --frames: CamVid class labels of camera 1 in labels/*.png");
+  cmd->add_flag("--debug-images", args->debug_images,
+                "with --frames: the clean (noise-free, not mosaiced) BGR image of camera 1 in images/*.png");
   cmd->callback([args, &ctx] { ctx.exit_code = run_sim(*args); });
 }
 

@@ -4,11 +4,13 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 
 #include "core/map/map_yaml.hpp"
 #include "core/session/session.hpp"
+#include "sim/session/frame_output.hpp"
 
 namespace lineloc::sim {
 namespace fs = std::filesystem;
@@ -125,6 +127,12 @@ Result<WrittenSession> write_session_files(const SimulatedSession& s, const fs::
   WrittenSession written;
   std::vector<ScanEntry> entries;
   const ScanRenderer renderer(s);
+  std::optional<FrameOutput> frames;
+  if (s.options.frames.enabled) {
+    auto created = FrameOutput::create(s, dir);
+    if (!created) return created.error();
+    frames.emplace(std::move(*created));
+  }
   for (std::size_t i = 0; i < s.run.scans.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof(name), "%04zu.ply", i);
@@ -135,9 +143,16 @@ Result<WrittenSession> write_session_files(const SimulatedSession& s, const fs::
     }
     written.points_per_scan.push_back(scan.points.size());
     entries.push_back({scan.t, ply});
+    if (frames) {
+      if (Status st = frames->write_scan(i); !st) return st.error();
+    }
     if (progress) progress(i + 1, s.run.scans.size());
   }
   if (Status st = write_scans_txt(dir, entries); !st) return st.error();
+  if (frames) {
+    if (Status st = frames->finish(); !st) return st.error();
+    written.frames = frames->frames_written();
+  }
   if (Status st = write_text(dir / "truth.yaml", truth_yaml(s, written)); !st) return st.error();
   return written;
 }

@@ -15,6 +15,7 @@ namespace lineloc::sim {
 
 struct WrittenSession {
   std::vector<std::size_t> points_per_scan;
+  std::size_t frames = 0;  // raw frames written (lineloc sim --frames)
 };
 
 // Called after each scan is written: (scans done, scans in total).

@@ -15,6 +15,12 @@ Status check_sim_options(const SimOptions& o) {
     return Error{"classifier: Beta parameters must be > 0"};
   }
   if (!(o.initial_sigma >= 0)) return Error{"sim: the initial sigma must be >= 0"};
+  if (o.frames.enabled) {
+    if (!o.frames.camera) return Error{"sim: frames need a camera description"};
+    if (o.scan.pans_deg.size() > 6) return Error{"sim: frames.txt holds at most 6 views per scan"};
+    if (!(o.frames.encoder_sigma_deg >= 0)) return Error{"sim: the encoder noise must be >= 0"};
+    if (Status s = check_render_options(o.frames.render); !s) return s;
+  }
   return ok_status();
 }
 
