@@ -31,10 +31,12 @@ float amplitude_sum(int octaves, float gain) {
 }  // namespace
 
 std::uint32_t hash_ints(std::int32_t a, std::int32_t b, std::int32_t c, std::uint32_t seed) {
-  std::uint32_t h = lowbias32(seed ^ 0x9e3779b9u);
-  h = lowbias32(h ^ static_cast<std::uint32_t>(a));
-  h = lowbias32(h ^ static_cast<std::uint32_t>(b));
-  return lowbias32(h ^ static_cast<std::uint32_t>(c));
+  // One finalizer over a combination with large odd multipliers: the lattice lookups of the noise
+  // functions call this for every corner, so it is kept to a single mixing round (per-pixel cost).
+  const std::uint32_t h = seed * 0x9e3779b9u + static_cast<std::uint32_t>(a) * 0x8da6b343u +
+                          static_cast<std::uint32_t>(b) * 0xd8163841u +
+                          static_cast<std::uint32_t>(c) * 0xcb1ab31fu;
+  return lowbias32(h ^ (seed >> 16));
 }
 
 float value_noise2(float x, float y, std::uint32_t seed) {

@@ -8,7 +8,8 @@
 
 namespace lineloc::sim {
 
-// A well-mixed 32-bit hash of up to four integers and a seed (lowbias32 chain). Pure, order-sensitive.
+// A 32-bit hash of three integers and a seed (a weighted sum through the lowbias32 finalizer): cheap and
+// well enough mixed for textures and sensor noise. Pure, order-sensitive.
 std::uint32_t hash_ints(std::int32_t a, std::int32_t b, std::int32_t c, std::uint32_t seed);
 
 // The hash as a float in [0, 1).

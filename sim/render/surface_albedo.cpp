@@ -120,28 +120,37 @@ cv::Vec3f ground_albedo(float x, float y, float clearance, float footprint, std:
   // Zone borders wander with low-frequency noise so they do not follow the clearance grid's cells.
   const float wander = value_noise2(x * 0.15f, y * 0.15f, seed + 7);
   const float pavement = 1.0f - smoothstep(3.0f, 3.6f, clearance + 0.8f * wander);
-  const float grass = smoothstep(9.0f, 11.0f, clearance + 4.0f * wander);
-
-  const float fine = band_limited_fbm2(x, y, 3.0f, 5, 0.55f, footprint, seed);
+  const float grass = smoothstep(9.0f, 11.0f, clearance + 4.0f * wander) * (1.0f - pavement);
+  const float street = (1.0f - pavement) * (1.0f - grass);
   const float broad = band_limited_fbm2(x, y, 0.2f, 3, 0.5f, footprint, seed + 31);
-  const cv::Vec3f asphalt = cv::Vec3f(0.27f, 0.26f, 0.25f) * (1.0f + 0.25f * fine + 0.15f * broad);
 
-  cv::Vec3f slabs = cv::Vec3f(0.50f, 0.52f, 0.54f) * (1.0f + 0.12f * fine + 0.1f * broad);
-  constexpr float kSlab = 0.5f, kJoint = 0.015f;
-  const float keep = detail_weight(kSlab * 0.5f, footprint);
-  if (keep > 0 && pavement > 0) {
-    const std::int32_t cx = cell(x / kSlab), cy = cell(y / kSlab);
-    const float tone = 0.88f + 0.24f * hash_unit(cx, cy, 13, seed);
-    const float inside = filtered_pulse(x - static_cast<float>(cx) * kSlab, kJoint, kSlab, footprint) *
-                         filtered_pulse(y - static_cast<float>(cy) * kSlab, kJoint, kSlab, footprint);
-    slabs = mix(slabs, slabs * (0.55f + (tone - 0.55f) * inside), keep);  // dark joints, toned slabs
+  // Only the zones that show at this point are evaluated: the ground is a large part of every image.
+  cv::Vec3f colour(0, 0, 0);
+  if (street > 0 || pavement > 0) {
+    const float fine = band_limited_fbm2(x, y, 3.0f, 5, 0.55f, footprint, seed);
+    if (street > 0) colour += cv::Vec3f(0.27f, 0.26f, 0.25f) * (1.0f + 0.25f * fine + 0.15f * broad) * street;
+    if (pavement > 0) {
+      cv::Vec3f slabs = cv::Vec3f(0.50f, 0.52f, 0.54f) * (1.0f + 0.12f * fine + 0.1f * broad);
+      constexpr float kSlab = 0.5f, kJoint = 0.015f;
+      const float keep = detail_weight(kSlab * 0.5f, footprint);
+      if (keep > 0) {
+        const std::int32_t cx = cell(x / kSlab), cy = cell(y / kSlab);
+        const float tone = 0.88f + 0.24f * hash_unit(cx, cy, 13, seed);
+        const float inside = filtered_pulse(x - static_cast<float>(cx) * kSlab, kJoint, kSlab, footprint) *
+                             filtered_pulse(y - static_cast<float>(cy) * kSlab, kJoint, kSlab, footprint);
+        slabs = mix(slabs, slabs * (0.55f + (tone - 0.55f) * inside), keep);  // dark joints, toned slabs
+      }
+      colour += slabs * pavement;
+    }
   }
-
-  const float tuft = band_limited_fbm2(x, y, 1.0f, 6, 0.65f, footprint, seed + 57);
-  const cv::Vec3f lawn =
-      mix(cv::Vec3f(0.10f, 0.36f, 0.25f), cv::Vec3f(0.16f, 0.42f, 0.42f), 0.5f + 0.5f * broad) *
-      (1.0f + 0.35f * tuft);
-  return mix(mix(asphalt, slabs, pavement), lawn, grass * (1.0f - pavement));
+  if (grass > 0) {
+    const float tuft = band_limited_fbm2(x, y, 1.0f, 6, 0.65f, footprint, seed + 57);
+    const cv::Vec3f lawn =
+        mix(cv::Vec3f(0.10f, 0.36f, 0.25f), cv::Vec3f(0.16f, 0.42f, 0.42f), 0.5f + 0.5f * broad) *
+        (1.0f + 0.35f * tuft);
+    colour += lawn * grass;
+  }
+  return colour;
 }
 
 cv::Vec3f crown_albedo(const TreeStyle& s, const Eigen::Vector3f& p, float footprint, float& shade) {

@@ -57,7 +57,7 @@ Status FrameOutput::write_scan(std::size_t scan) {
     request.clean_image = o.frames.debug_images;
     const RenderedView view = renderer_->render(request);
 
-    char stem[32];
+    char stem[48];
     std::snprintf(stem, sizeof stem, "%04zu_%zu", scan, v);
     const fs::path frame = dir_ / "frames" / (std::string(stem) + ".ppm");
     if (Status s = write_raw_frame_file(frame, layout.coding, layout.width, layout.height, view.raw); !s)
