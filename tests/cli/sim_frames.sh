@@ -26,7 +26,7 @@ S="$TMP/session"
 [ -s "$S/camera.yaml" ] || fail "no camera.yaml"
 [ -s "$S/scans/0001.ply" ] || fail "the point-cloud scans are gone"
 head -c 20 "$S/frames/0000_0.ppm" | head -n 3 | tr '\n' ' ' | grep -q '^P6 1280 960 255 ' || fail "frame header is not P6 1280x960"
-[ "$(stat -c %s "$S/frames/0000_0.ppm")" -eq $((1280 * 960 * 3 + 15)) ] || fail "frame size is not 1280*960*3 + header"
+[ "$(stat -c %s "$S/frames/0000_0.ppm")" -eq $((1280 * 960 * 3 + 16)) ] || fail "frame size is not 1280*960*3 + the 16-byte header"
 grep -q 'frames: 12 raw RGB8 frames' "$TMP/out" || fail "summary does not report the frames: $(cat "$TMP/out")"
 grep -q 'rendering 6 raw frames per scan' "$TMP/err" || fail "no progress on stderr: $(cat "$TMP/err")"
 
