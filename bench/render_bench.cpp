@@ -95,7 +95,8 @@ std::vector<Eigen::Vector3f> world_rays(Eigen::Matrix3f& rotation, Eigen::Vector
   for (int y = 0; y < c.image_size.height; ++y) {
     for (int x = 0; x < c.image_size.width; ++x) {
       const cv::Vec3d r = inv * cv::Vec3d(x, y, 1);
-      rays.push_back(rotation * Eigen::Vector3f(static_cast<float>(r[0]), static_cast<float>(r[1]), 1.0f).normalized());
+      rays.push_back(rotation *
+                     Eigen::Vector3f(static_cast<float>(r[0]), static_cast<float>(r[1]), 1.0f).normalized());
     }
   }
   return rays;
