@@ -1,10 +1,11 @@
-// First-hit queries for every pixel of one camera placement, faster than sim/world/ray_caster for whole
-// images: walls and trees are sorted once into azimuth bins around the camera centre (an angular
-// rasterisation of the 2.5D world), each bin's candidates ordered by their nearest horizontal distance.
-// A pixel tests only its bin's candidates, and stops at the first candidate farther than its best hit or
-// one no later candidate can reach at the pixel's elevation (walls and crowns end at a known height), so
-// sky pixels end early too. Intersections are exact (the bins only choose candidates), so the two
-// cameras of a pair see the same geometry to float precision.
+// First-hit queries for every pixel of one camera placement: walls and trees are sorted once into azimuth
+// bins around the camera centre (an angular rasterisation of the 2.5D world), each bin's candidates
+// ordered by their nearest horizontal distance. A pixel tests only its bin's candidates, and stops at the
+// first candidate farther than its best hit or one no later candidate can reach at the pixel's elevation
+// (walls and crowns end at a known height), so sky pixels end early too. Intersections are exact (the
+// bins only choose candidates), so the two cameras of a pair see the same geometry to float precision.
+// Measured on the campus (bench/render_bench FirstHits): about as fast as sim/world/ray_caster per image,
+// both ~40 ns a ray; shading, not geometry, is what a rendered frame costs.
 #pragma once
 
 #include <Eigen/Core>
