@@ -43,7 +43,6 @@ pkg_check_modules(DC1394 REQUIRED IMPORTED_TARGET libdc1394-2)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 
 include_directories(${PROJECT_SOURCE_DIR})
-set(LINELOC_DEFAULT_MAP "${PROJECT_SOURCE_DIR}/config/maps/campus.yaml")
 
 # core/: pure algorithms and data types (DESIGN.md §1).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -80,7 +79,7 @@ add_library(lineloc_tools STATIC ${TOOLS_SOURCES})
 target_link_libraries(lineloc_tools PUBLIC lineloc_drivers_sim lineloc_drivers lineloc_sim lineloc_core CLI11::CLI11
                       Threads::Threads)
 target_compile_definitions(lineloc_tools PUBLIC LINELOC_VERSION="${PROJECT_VERSION}"
-                           LINELOC_SOURCE_MAP="${LINELOC_DEFAULT_MAP}")
+                           LINELOC_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config")
 add_executable(lineloc tools/main.cpp)
 target_link_libraries(lineloc PRIVATE lineloc_tools)
 

@@ -6,6 +6,12 @@
 
 namespace lineloc::tools {
 
-std::filesystem::path default_map_path();
+// A file of the shipped data by its path under config/ (e.g. "cameras/xb3_sim.yaml").
+std::filesystem::path default_data_path(const std::filesystem::path& relative);
+
+std::filesystem::path default_map_path();                // maps/campus.yaml
+std::filesystem::path default_sim_camera_path();         // cameras/xb3_sim.yaml
+std::filesystem::path default_classifier_path();         // classifier/camvid.yaml (real images)
+std::filesystem::path default_sim_classifier_path();     // classifier/sim.yaml (rendered images)
 
 }  // namespace lineloc::tools

@@ -1,4 +1,5 @@
 // lineloc replay SESSION --out EST.tum: localize a recorded or simulated session offline.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -6,6 +7,7 @@
 #include "core/eval/trajectory_eval.hpp"
 #include "core/map/map_yaml.hpp"
 #include "tools/commands.hpp"
+#include "tools/frame_scan_source.hpp"
 #include "tools/localizer_setup.hpp"
 #include "tools/progress_bar.hpp"
 #include "tools/render/scan_figure.hpp"
@@ -20,6 +22,7 @@ struct ReplayArgs {
   std::string out;
   std::string render_dir;
   bool verbose = false;
+  ImagePathFlags image;
   LocalizerFlags flags;
 };
 
@@ -45,6 +48,13 @@ int run(const ReplayArgs& args) {
   auto localizer = Localizer::create(*map, *options, args.flags.seed, tools_executor());
   if (!localizer.ok()) {
     std::cerr << "lineloc: " << localizer.error().message << "\n";
+    return 2;
+  }
+  std::unique_ptr<FrameScanSource> source;
+  ImagePathStats image_stats;
+  auto loader = make_scan_loader(args.image, args.flags.no_classifier, *session, source, image_stats);
+  if (!loader.ok()) {
+    std::cerr << "lineloc: " << loader.error().message << "\n";
     return 2;
   }
   if (!args.render_dir.empty()) std::filesystem::create_directories(args.render_dir);
@@ -91,7 +101,7 @@ int run(const ReplayArgs& args) {
     if (Status s = render_scan_figure(std::filesystem::path(args.render_dir) / name, fig); !s.ok()) {
       render_error = s.error().message;
     }
-  });
+  }, *loader);
   bar.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok()) {
@@ -106,6 +116,7 @@ int run(const ReplayArgs& args) {
   std::printf("replayed %zu scans in %.2f s (%.0f ms per scan); wrote %zu estimates to %s\n",
               session->scans.size(), seconds, 1000.0 * seconds / std::max<size_t>(1, session->scans.size()),
               result->estimates.size(), args.out.c_str());
+  if (std::string line = image_stats.summary(); !line.empty()) std::printf("%s\n", line.c_str());
   if (session->groundtruth && !result->estimates.empty()) {
     if (auto ev = evaluate_trajectory(*session->groundtruth, result->estimates); ev.ok()) {
       std::printf(
@@ -131,6 +142,7 @@ void register_replay_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--render", args->render_dir, "write one PNG per scan into this folder");
   cmd->add_flag("-v,--verbose", args->verbose,
                 "print one line per scan (filter state, error when ground truth exists)");
+  args->image.add_to(*cmd);
   args->flags.add_to(*cmd);
   cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
 }

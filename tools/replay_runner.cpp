@@ -3,14 +3,14 @@
 namespace lineloc::tools {
 
 Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer,
-                                    const ScanCallback& on_scan) {
+                                    const ScanCallback& on_scan, const ScanLoader& load) {
   ReplayOutput out;
   localizer.reset(session.initial_pose);
   std::optional<Pose2> previous_odom;
   const int n = static_cast<int>(session.scans.size());
   for (int i = 0; i < n; ++i) {
     const ScanEntry& entry = session.scans[i];
-    if (!entry.ply) {
+    if (!entry.ply && !load) {
       return Error{(session.dir / "scans.txt").string() + ": scan " + std::to_string(i) +
                    " has no PLY; building scans from raw frames needs the stereo image path"};
     }
@@ -21,7 +21,7 @@ Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer
     }
     if (previous_odom) localizer.predict(previous_odom->between(*odom));
     previous_odom = *odom;
-    auto scan = read_ply(*entry.ply);
+    auto scan = load ? load(i, entry) : read_ply(*entry.ply);
     if (!scan.ok()) return scan.error();
     scan->t = entry.t;
     CorrectionReport report = localizer.correct(*scan);

@@ -31,9 +31,12 @@ struct ReplayOutput {
 };
 
 using ScanCallback = std::function<void(const ScanStep&)>;
+// Produces scan `index` of the session (e.g. from raw frames through the image path); the default reads
+// the scan's PLY.
+using ScanLoader = std::function<Result<OmniScan>(int index, const ScanEntry& entry)>;
 
 // `localizer` must have been created for the session's map; it is reset to the session's initial pose.
 Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer,
-                                    const ScanCallback& on_scan);
+                                    const ScanCallback& on_scan, const ScanLoader& load = {});
 
 }  // namespace lineloc::tools

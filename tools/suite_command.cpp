@@ -11,6 +11,7 @@
 #include "core/eval/trajectory_eval.hpp"
 #include "core/map/map_yaml.hpp"
 #include "tools/commands.hpp"
+#include "tools/frame_scan_source.hpp"
 #include "tools/localizer_setup.hpp"
 #include "tools/progress_bar.hpp"
 #include "tools/replay_runner.hpp"
@@ -22,6 +23,8 @@ namespace {
 struct SuiteArgs {
   std::vector<std::string> sessions;
   LocalizerFlags flags;
+  ImagePathFlags image;
+  double good_ate = 0.5;  // "converged with ATE after <= this" is counted per session
   int kidnap_scan = -1;  // >= 0: also measure re-convergence from this scan on
   int within = 3;        // "converged within N scans"
   std::string json_out;
@@ -36,6 +39,7 @@ struct SessionFigures {
   int reconverged_at = -1;  // same, counted from the kidnap scan
   double ate_after = NAN, yaw_after = NAN, max_after = NAN;
   double ms_per_scan = 0;
+  std::string image_path;        // the image path's timing summary, when scans came from frames
   std::vector<ScanError> after;  // errors after (re)convergence, pooled over sessions
 };
 
@@ -61,8 +65,12 @@ Result<SessionFigures> run_one(const std::string& dir, const SuiteArgs& args,
   if (!map.ok()) return map.error();
   auto loc = Localizer::create(*map, options, args.flags.seed, tools_executor());
   if (!loc.ok()) return loc.error();
+  std::unique_ptr<FrameScanSource> source;
+  ImagePathStats stats;
+  auto loader = make_scan_loader(args.image, args.flags.no_classifier, *session, source, stats);
+  if (!loader.ok()) return loader.error();
   const auto start = std::chrono::steady_clock::now();
-  auto out = replay_session(*session, **loc, nullptr);
+  auto out = replay_session(*session, **loc, nullptr, *loader);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!out.ok()) return out.error();
   auto ev = evaluate_trajectory(*session->groundtruth, out->estimates);
@@ -71,6 +79,7 @@ Result<SessionFigures> run_one(const std::string& dir, const SuiteArgs& args,
   f.name = dir;
   f.scans = static_cast<int>(session->scans.size());
   f.ms_per_scan = 1000.0 * s / std::max(1, f.scans);
+  f.image_path = stats.summary();
   const TrajectoryEvalOptions eo;
   f.converged_at = converged_from(ev->per_scan, 0, eo);
   int first = f.converged_at;
@@ -108,19 +117,24 @@ int run(const SuiteArgs& args) {
     std::printf("%-28s %5d %9d %11d %9.3f %9.2f %8.2f %9.0f\n",
                 std::filesystem::path(f->name).filename().c_str(), f->scans, f->converged_at,
                 f->reconverged_at, f->ate_after, f->yaw_after, f->max_after, f->ms_per_scan);
+    if (!f->image_path.empty()) std::printf("  %s\n", f->image_path.c_str());
     std::fflush(stdout);
     all.push_back(std::move(f.value()));
   }
   bar.finish();
   std::vector<ScanError> pooled;
   int within = 0;
+  int good = 0;  // (re)converged, and ATE after it within good_ate
   for (const SessionFigures& f : all) {
+    if (!std::isnan(f.ate_after) && f.ate_after <= args.good_ate) ++good;
     pooled.insert(pooled.end(), f.after.begin(), f.after.end());
     const int at = args.kidnap_scan >= 0 ? f.reconverged_at - args.kidnap_scan : f.converged_at;
     // "within N scans": converged after at most N corrections (scan index < N from the start).
     if (at >= 0 && at < args.within) ++within;
   }
   const ErrorSummary pooled_sum = summarize_errors(pooled, 0);
+  std::printf("sessions that (re)converged with ATE RMSE after <= %.2f m: %d of %zu\n", args.good_ate, good,
+              all.size());
   std::printf(
       "sessions %zu: after (re)convergence ATE RMSE %.3f m, yaw RMSE %.2f deg, max %.2f m over %d scans; "
       "converged within %d scans: %d of %zu\n",
@@ -142,6 +156,8 @@ int run(const SuiteArgs& args) {
     j["yaw_rmse_after_deg"] = pooled_sum.yaw_rmse_deg;
     j["converged_within"] = args.within;
     j["converged_count"] = within;
+    j["good_ate"] = args.good_ate;
+    j["good_count"] = good;
     std::ofstream(args.json_out) << j.dump(2) << "\n";
   }
   bool pass = true;
@@ -168,7 +184,11 @@ void register_suite_command(CLI::App& app, CommandContext& ctx) {
                   "fail when pooled yaw RMSE (deg) after convergence exceeds this");
   cmd->add_option("--min-converged", args->min_converged,
                   "fail when fewer sessions converged within --within");
+  cmd->add_option("--good-ate", args->good_ate,
+                  "count the sessions that (re)converged with ATE RMSE after at most this (m)")
+      ->capture_default_str();
   args->flags.add_to(*cmd);
+  args->image.add_to(*cmd);
   cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
 }
 
