@@ -9,9 +9,9 @@ namespace lineloc::tools {
 // A file of the shipped data by its path under config/ (e.g. "cameras/xb3_sim.yaml").
 std::filesystem::path default_data_path(const std::filesystem::path& relative);
 
-std::filesystem::path default_map_path();                // maps/campus.yaml
-std::filesystem::path default_sim_camera_path();         // cameras/xb3_sim.yaml
-std::filesystem::path default_classifier_path();         // classifier/camvid.yaml (real images)
-std::filesystem::path default_sim_classifier_path();     // classifier/sim.yaml (rendered images)
+std::filesystem::path default_map_path();             // maps/campus.yaml
+std::filesystem::path default_sim_camera_path();      // cameras/xb3_sim.yaml
+std::filesystem::path default_classifier_path();      // classifier/camvid.yaml (real images)
+std::filesystem::path default_sim_classifier_path();  // classifier/sim.yaml (rendered images)
 
 }  // namespace lineloc::tools

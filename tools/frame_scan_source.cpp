@@ -52,7 +52,8 @@ Result<std::unique_ptr<FrameScanSource>> FrameScanSource::open(const Session& se
     src->by_scan_[f.scan].push_back(f);
   }
   for (auto& views : src->by_scan_) {
-    std::sort(views.begin(), views.end(), [](const FrameEntry& a, const FrameEntry& b) { return a.view < b.view; });
+    std::sort(views.begin(), views.end(),
+              [](const FrameEntry& a, const FrameEntry& b) { return a.view < b.view; });
     for (size_t i = 1; i < views.size(); ++i) {
       if (views[i].view == views[i - 1].view) {
         return Error{(session.dir / "frames.txt").string() + ": scan " + std::to_string(views[i].scan) +
@@ -95,8 +96,8 @@ Result<OmniScan> FrameScanSource::build(int scan, double t, ScanStageTimes* time
   for (size_t i = 0; i < entries.size(); ++i) {
     const FrameEntry& f = entries[i];
     if (Status s = read_into(f.image, buffers_[i]); !s.ok()) return s.error();
-    auto header = parse_raw_frame_header(std::span<const uint8_t>(buffers_[i]).first(
-        std::min(buffers_[i].size(), kMaxRawFrameHeaderBytes)));
+    auto header = parse_raw_frame_header(
+        std::span<const uint8_t>(buffers_[i]).first(std::min(buffers_[i].size(), kMaxRawFrameHeaderBytes)));
     if (!header.ok()) return Error{f.image.string() + ": " + header.error().message};
     auto map = sensor_map_for(camera_, header->coding);
     if (!map.ok()) return Error{f.image.string() + ": " + map.error().message};
@@ -134,12 +135,13 @@ std::string ImagePathStats::summary() const {
   std::sort(w.begin(), w.end());
   const double n = static_cast<double>(w.size());
   char line[320];
-  std::snprintf(line, sizeof(line),
-                "image path: %zu scans from frames, median %.0f ms wall per scan, %.0f points per scan; stage "
-                "CPU per scan: decode %.0f, rectify %.0f, disparity %.0f, classify %.0f, reproject %.0f ms",
-                w.size(), 1000 * w[w.size() / 2], static_cast<double>(points) / n, 1000 * stages.decode / n,
-                1000 * stages.rectify / n, 1000 * stages.disparity / n, 1000 * stages.classify / n,
-                1000 * stages.reproject / n);
+  std::snprintf(
+      line, sizeof(line),
+      "image path: %zu scans from frames, median %.0f ms wall per scan, %.0f points per scan; stage "
+      "CPU per scan: decode %.0f, rectify %.0f, disparity %.0f, classify %.0f, reproject %.0f ms",
+      w.size(), 1000 * w[w.size() / 2], static_cast<double>(points) / n, 1000 * stages.decode / n,
+      1000 * stages.rectify / n, 1000 * stages.disparity / n, 1000 * stages.classify / n,
+      1000 * stages.reproject / n);
   return line;
 }
 
@@ -147,7 +149,8 @@ Result<ScanLoader> make_scan_loader(const ImagePathFlags& flags, bool no_classif
                                     std::unique_ptr<FrameScanSource>& holder, ImagePathStats& stats) {
   if (flags.from == "scans") return ScanLoader{};
   if (session.frames.empty()) {
-    if (flags.from == "frames") return Error{session.dir.string() + ": --from frames, but there is no frames.txt"};
+    if (flags.from == "frames")
+      return Error{session.dir.string() + ": --from frames, but there is no frames.txt"};
     return ScanLoader{};
   }
   FrameScanOptions fo;
@@ -157,7 +160,7 @@ Result<ScanLoader> make_scan_loader(const ImagePathFlags& flags, bool no_classif
     fo.model = flags.model;
   } else {
     fo.model = std::filesystem::exists(session.dir / "world.yaml") ? default_sim_classifier_path()
-                                                                     : default_classifier_path();
+                                                                   : default_classifier_path();
   }
   fo.stereo_yaml = flags.stereo_options;
   auto opened = FrameScanSource::open(session, fo);

@@ -17,16 +17,17 @@
 namespace lineloc::tools {
 
 struct FrameScanOptions {
-  std::filesystem::path camera;      // empty: the session's camera.yaml
-  std::filesystem::path model;       // the classifier; empty with use_classifier: none found is an error
-  bool use_classifier = true;        // false: every point building = 1 (the ablation)
+  std::filesystem::path camera;       // empty: the session's camera.yaml
+  std::filesystem::path model;        // the classifier; empty with use_classifier: none found is an error
+  bool use_classifier = true;         // false: every point building = 1 (the ablation)
   std::filesystem::path stereo_yaml;  // optional `stereo:` options; empty = defaults
 };
 
 class FrameScanSource {
  public:
   // Checks that every scan with frames has a readable camera description and consistent views.
-  static Result<std::unique_ptr<FrameScanSource>> open(const Session& session, const FrameScanOptions& options);
+  static Result<std::unique_ptr<FrameScanSource>> open(const Session& session,
+                                                       const FrameScanOptions& options);
 
   bool has_frames(int scan) const;
   int views_of(int scan) const;
@@ -43,9 +44,9 @@ class FrameScanSource {
 
 // The image path's command-line options, shared by replay and suite.
 struct ImagePathFlags {
-  std::string from = "auto";  // auto | frames | scans
-  std::string model;          // classifier; default by session kind
-  std::string camera;         // camera.yaml override
+  std::string from = "auto";   // auto | frames | scans
+  std::string model;           // classifier; default by session kind
+  std::string camera;          // camera.yaml override
   std::string stereo_options;  // YAML with a `stereo:` section
 
   void add_to(CLI::App& cmd);

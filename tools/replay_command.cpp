@@ -61,47 +61,50 @@ int run(const ReplayArgs& args) {
   ProgressBar bar("replay");
   std::string render_error;
   const auto start = std::chrono::steady_clock::now();
-  auto result = replay_session(*session, **localizer, [&](const ScanStep& step) {
-    bar.update(step.index + 1, step.count,
-               std::to_string(step.report->estimate.particles) + " particles" +
-                   (step.report->estimate.converged ? ", converged" : ""));
-    if (args.verbose) {
-      const CorrectionReport& r = *step.report;
-      std::string err;
-      if (session->groundtruth && r.estimate.particles > 0) {
-        if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) {
-          char b[64];
-          std::snprintf(b, sizeof(b), " error %.2f m %.1f deg",
-                        (r.estimate.pose.translation() - gt->translation()).norm(),
-                        rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
-          err = b;
+  auto result = replay_session(
+      *session, **localizer,
+      [&](const ScanStep& step) {
+        bar.update(step.index + 1, step.count,
+                   std::to_string(step.report->estimate.particles) + " particles" +
+                       (step.report->estimate.converged ? ", converged" : ""));
+        if (args.verbose) {
+          const CorrectionReport& r = *step.report;
+          std::string err;
+          if (session->groundtruth && r.estimate.particles > 0) {
+            if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) {
+              char b[64];
+              std::snprintf(b, sizeof(b), " error %.2f m %.1f deg",
+                            (r.estimate.pose.translation() - gt->translation()).norm(),
+                            rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
+              err = b;
+            }
+          }
+          std::fprintf(
+              stderr,
+              "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f wall %.0f gain %.2f "
+              "cov %.3f/%.3f particles %d "
+              "modes %zu %s%s\n",
+              step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share, r.visible_wall,
+              r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
+              r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
         }
-      }
-      std::fprintf(
-          stderr,
-          "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f wall %.0f gain %.2f "
-          "cov %.3f/%.3f particles %d "
-          "modes %zu %s%s\n",
-          step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share, r.visible_wall,
-          r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
-          r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
-    }
-    if (args.render_dir.empty() || !render_error.empty()) return;
-    ScanFigureInput fig;
-    fig.map = &map.value();
-    fig.localizer = step.localizer;
-    fig.scan = step.scan;
-    fig.report = step.report;
-    fig.index = step.index;
-    if (session->groundtruth) {
-      if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) fig.groundtruth = *gt;
-    }
-    char name[32];
-    std::snprintf(name, sizeof(name), "scan_%04d.png", step.index);
-    if (Status s = render_scan_figure(std::filesystem::path(args.render_dir) / name, fig); !s.ok()) {
-      render_error = s.error().message;
-    }
-  }, *loader);
+        if (args.render_dir.empty() || !render_error.empty()) return;
+        ScanFigureInput fig;
+        fig.map = &map.value();
+        fig.localizer = step.localizer;
+        fig.scan = step.scan;
+        fig.report = step.report;
+        fig.index = step.index;
+        if (session->groundtruth) {
+          if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) fig.groundtruth = *gt;
+        }
+        char name[32];
+        std::snprintf(name, sizeof(name), "scan_%04d.png", step.index);
+        if (Status s = render_scan_figure(std::filesystem::path(args.render_dir) / name, fig); !s.ok()) {
+          render_error = s.error().message;
+        }
+      },
+      *loader);
   bar.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok()) {

@@ -2,8 +2,8 @@
 
 namespace lineloc::tools {
 
-Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer,
-                                    const ScanCallback& on_scan, const ScanLoader& load) {
+Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer, const ScanCallback& on_scan,
+                                    const ScanLoader& load) {
   ReplayOutput out;
   localizer.reset(session.initial_pose);
   std::optional<Pose2> previous_odom;

@@ -36,7 +36,7 @@ using ScanCallback = std::function<void(const ScanStep&)>;
 using ScanLoader = std::function<Result<OmniScan>(int index, const ScanEntry& entry)>;
 
 // `localizer` must have been created for the session's map; it is reset to the session's initial pose.
-Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer,
-                                    const ScanCallback& on_scan, const ScanLoader& load = {});
+Result<ReplayOutput> replay_session(const Session& session, Localizer& localizer, const ScanCallback& on_scan,
+                                    const ScanLoader& load = {});
 
 }  // namespace lineloc::tools

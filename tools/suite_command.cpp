@@ -25,8 +25,8 @@ struct SuiteArgs {
   LocalizerFlags flags;
   ImagePathFlags image;
   double good_ate = 0.5;  // "converged with ATE after <= this" is counted per session
-  int kidnap_scan = -1;  // >= 0: also measure re-convergence from this scan on
-  int within = 3;        // "converged within N scans"
+  int kidnap_scan = -1;   // >= 0: also measure re-convergence from this scan on
+  int within = 3;         // "converged within N scans"
   std::string json_out;
   double max_ate = -1, max_yaw = -1;
   int min_converged = -1;

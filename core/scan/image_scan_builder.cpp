@@ -4,9 +4,9 @@
 #include <string>
 
 #include "core/camera/debayer.hpp"
-#include "core/stereo/disparity.hpp"
-#include "core/stereo/rectifier.hpp"
-#include "core/stereo/reproject.hpp"
+#include "core/stereo/disparity_matcher.hpp"
+#include "core/stereo/reprojection.hpp"
+#include "core/stereo/stereo_rectifier.hpp"
 
 namespace lineloc {
 
@@ -22,11 +22,12 @@ ScanStageTimes& ScanStageTimes::operator+=(const ScanStageTimes& o) {
 // Buffers of one view, reused scan after scan so the steady state does not allocate images.
 struct ImageScanBuilder::Workspace {
   BayerPlanes planes;
-  cv::Mat left_bgr, right_bgr;
+  cv::Mat left_bgr, right_bgr, scratch;
   cv::Mat left_rect, right_rect;
   cv::Mat left_gray, right_gray;
   cv::Mat disparity;
   cv::Mat probability;
+  ClassifierWorkspace classifier;
   std::vector<StereoPoint> points;
   std::vector<ScanPoint> out;
   ScanStageTimes times;
@@ -38,13 +39,12 @@ struct ImageScanBuilder::Impl {
   ImageScanOptions options;
   std::shared_ptr<const BuildingClassifier> classifier;
   StereoRectifier rectifier;
-  DisparityMatcher matcher;
+  std::vector<DisparityMatcher> matchers;  // one per view: a matcher keeps per-call buffers
   PairSensors sensors;
   std::vector<Workspace> workspaces;
 };
 
-ImageScanBuilder::ImageScanBuilder(const CameraDescription&, const ImageScanOptions&,
-                                   std::shared_ptr<const BuildingClassifier>) {}
+ImageScanBuilder::ImageScanBuilder() = default;
 ImageScanBuilder::~ImageScanBuilder() = default;
 
 Result<std::unique_ptr<ImageScanBuilder>> ImageScanBuilder::create(
@@ -53,18 +53,20 @@ Result<std::unique_ptr<ImageScanBuilder>> ImageScanBuilder::create(
   if (!camera.T_head_camera || !camera.T_base_head) {
     return Error{"camera description: T_head_camera and T_base_head are needed to build scans from frames"};
   }
-  if (options.stride < 1) return Error{"image scan options: stride must be at least 1"};
+  if (Status s = validate(options.stereo); !s.ok()) return s.error();
   auto rectifier = StereoRectifier::create(camera, options.stereo.scale);
   if (!rectifier.ok()) return rectifier.error();
-  auto matcher = DisparityMatcher::create(options.stereo.disparity);
-  if (!matcher.ok()) return matcher.error();
-  std::unique_ptr<ImageScanBuilder> b(new ImageScanBuilder(camera, options, classifier));
-  b->impl_ = std::make_unique<Impl>(Impl{camera, options, std::move(classifier), std::move(*rectifier),
-                                         std::move(*matcher), sensors_of(camera.pair), {}});
+  // Fail now on bad matcher options rather than at the first scan.
+  if (auto matcher = DisparityMatcher::create(options.stereo.disparity); !matcher.ok())
+    return matcher.error();
+  std::unique_ptr<ImageScanBuilder> b(new ImageScanBuilder());
+  b->impl_ = std::make_unique<Impl>(
+      Impl{camera, options, std::move(classifier), std::move(*rectifier), {}, sensors_of(camera.pair), {}});
   return b;
 }
 
-Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, const StageClock& clock) const {
+Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, DisparityMatcher& matcher,
+                                    const StageClock& clock) const {
   const Impl& im = *impl_;
   double t0 = clock();
   if (view.layout.width != im.camera.image_size.width || view.layout.height != im.camera.image_size.height) {
@@ -73,37 +75,44 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, const St
                  std::to_string(im.camera.image_size.height)};
   }
   if (Status s = deinterleave_frame(view.bytes, view.layout, ws.planes); !s.ok()) return s;
-  const bool half = im.options.stereo.scale < 0.75;
-  if (Status s = debayer(ws.planes, im.sensors.left, im.camera.bayer, half, ws.left_bgr); !s.ok()) return s;
-  if (Status s = debayer(ws.planes, im.sensors.right, im.camera.bayer, half, ws.right_bgr); !s.ok()) return s;
+  const DebayerResolution res =
+      im.options.stereo.scale < 0.75 ? im.options.debayer_half : DebayerResolution::kFull;
+  if (Status s = debayer_sensor(ws.planes, im.sensors.left, im.camera.bayer, res, ws.left_bgr, ws.scratch);
+      !s.ok())
+    return s;
+  if (Status s = debayer_sensor(ws.planes, im.sensors.right, im.camera.bayer, res, ws.right_bgr, ws.scratch);
+      !s.ok())
+    return s;
   double t1 = clock();
   ws.times.decode += t1 - t0;
 
-  im.rectifier.rectify(ws.left_bgr, ws.right_bgr, ws.left_rect, ws.right_rect);
+  if (Status s = im.rectifier.rectify(ws.left_bgr, ws.right_bgr, ws.left_rect, ws.right_rect); !s.ok())
+    return s;
   cv::cvtColor(ws.left_rect, ws.left_gray, cv::COLOR_BGR2GRAY);
   cv::cvtColor(ws.right_rect, ws.right_gray, cv::COLOR_BGR2GRAY);
   double t2 = clock();
   ws.times.rectify += t2 - t1;
 
-  im.matcher.compute(ws.left_gray, ws.right_gray, ws.disparity);
+  if (Status s = matcher.compute(ws.left_gray, ws.right_gray, ws.disparity); !s.ok()) return s;
   double t3 = clock();
   ws.times.disparity += t3 - t2;
 
   int window = 1;
   if (im.classifier) {
-    if (Status s = im.classifier->classify(ws.left_rect, ws.probability); !s.ok()) return s;
+    if (Status s = im.classifier->classify(ws.left_rect, ws.probability, ws.classifier); !s.ok()) return s;
     window = im.classifier->window();
   }
   double t4 = clock();
   ws.times.classify += t4 - t3;
 
-  ReprojectOptions ro = im.options.stereo.reproject;
-  ro.stride = im.options.stride;
-  reproject(ws.disparity, im.rectifier.geometry(), ro, ws.points);
+  if (Status s = reproject_disparity(ws.disparity, im.rectifier.geometry(), im.options.stereo.reprojection,
+                                     ws.points);
+      !s.ok())
+    return s;
   const Eigen::Isometry3f base_from_cam = base_from_camera(im.camera, view.pan, view.tilt).cast<float>();
   ws.out.clear();
   for (const StereoPoint& p : ws.points) {
-    const Eigen::Vector3f b = base_from_cam * p.camera;
+    const Eigen::Vector3f b = base_from_cam * Eigen::Vector3f(p.xyz[0], p.xyz[1], p.xyz[2]);
     float building = 1.0f;
     if (im.classifier) {
       const int r = std::min(p.v / window, ws.probability.rows - 1);
@@ -119,13 +128,18 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, const St
 Result<OmniScan> ImageScanBuilder::build(std::span<const RawView> views, double t, const Executor& executor,
                                          const StageClock& clock, ScanStageTimes* times) {
   Impl& im = *impl_;
-  if (im.workspaces.size() < views.size()) im.workspaces.resize(views.size());
+  while (im.workspaces.size() < views.size()) {
+    auto matcher = DisparityMatcher::create(im.options.stereo.disparity);
+    if (!matcher.ok()) return matcher.error();
+    im.matchers.push_back(std::move(*matcher));
+    im.workspaces.emplace_back();
+  }
   const int n = static_cast<int>(views.size());
   executor.parallel_for(n, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       Workspace& ws = im.workspaces[i];
       ws.times = {};
-      ws.status = build_view(views[i], ws, clock);
+      ws.status = build_view(views[i], ws, im.matchers[i], clock);
     }
   });
   OmniScan scan;

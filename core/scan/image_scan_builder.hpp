@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "core/camera/camera_description.hpp"
+#include "core/camera/debayer.hpp"
 #include "core/camera/deinterleave.hpp"
 #include "core/classifier/building_classifier.hpp"
 #include "core/common/executor.hpp"
 #include "core/scan/omni_scan.hpp"
+#include "core/stereo/disparity_matcher.hpp"
 #include "core/stereo/stereo_options.hpp"
 
 namespace lineloc {
@@ -45,18 +47,17 @@ using StageClock = std::function<double()>;
 
 struct ImageScanOptions {
   StereoOptions stereo;
-  // Points per view: every `stride`-th measured pixel in each direction (the 0.1 m grid gains little from
-  // more, and each point costs the localizer).
-  int stride = 2;
+  // How a 1280x960 mosaic becomes a 640x480 view when stereo.scale is 0.5.
+  DebayerResolution debayer_half = DebayerResolution::kHalfArea;
 };
 
 class ImageScanBuilder {
  public:
   // `classifier` may be null: every point then gets building = 1 (the ablation without classifier).
   // Fails when the camera description cannot be rectified or lacks the head/base extrinsics.
-  static Result<std::unique_ptr<ImageScanBuilder>> create(const CameraDescription& camera,
-                                                          const ImageScanOptions& options,
-                                                          std::shared_ptr<const BuildingClassifier> classifier);
+  static Result<std::unique_ptr<ImageScanBuilder>> create(
+      const CameraDescription& camera, const ImageScanOptions& options,
+      std::shared_ptr<const BuildingClassifier> classifier);
 
   // Builds one OmniScan from its views (usually six). Views run concurrently on `executor`, each in its
   // own workspace; the points come out in view order, so the result does not depend on the executor.
@@ -68,9 +69,9 @@ class ImageScanBuilder {
 
  private:
   struct Workspace;
-  ImageScanBuilder(const CameraDescription& camera, const ImageScanOptions& options,
-                   std::shared_ptr<const BuildingClassifier> classifier);
-  Status build_view(const RawView& view, Workspace& ws, const StageClock& clock) const;
+  ImageScanBuilder();
+  Status build_view(const RawView& view, Workspace& ws, DisparityMatcher& matcher,
+                    const StageClock& clock) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
