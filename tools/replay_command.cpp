@@ -1,4 +1,5 @@
 // lineloc replay SESSION --out EST.tum: localize a recorded or simulated session offline.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -6,6 +7,7 @@
 #include "core/eval/trajectory_eval.hpp"
 #include "core/map/map_yaml.hpp"
 #include "tools/commands.hpp"
+#include "tools/frame_scan_source.hpp"
 #include "tools/localizer_setup.hpp"
 #include "tools/progress_bar.hpp"
 #include "tools/render/scan_figure.hpp"
@@ -20,6 +22,7 @@ struct ReplayArgs {
   std::string out;
   std::string render_dir;
   bool verbose = false;
+  ImagePathFlags image;
   LocalizerFlags flags;
 };
 
@@ -47,51 +50,61 @@ int run(const ReplayArgs& args) {
     std::cerr << "lineloc: " << localizer.error().message << "\n";
     return 2;
   }
+  std::unique_ptr<FrameScanSource> source;
+  ImagePathStats image_stats;
+  auto loader = make_scan_loader(args.image, args.flags.no_classifier, *session, source, image_stats);
+  if (!loader.ok()) {
+    std::cerr << "lineloc: " << loader.error().message << "\n";
+    return 2;
+  }
   if (!args.render_dir.empty()) std::filesystem::create_directories(args.render_dir);
   ProgressBar bar("replay");
   std::string render_error;
   const auto start = std::chrono::steady_clock::now();
-  auto result = replay_session(*session, **localizer, [&](const ScanStep& step) {
-    bar.update(step.index + 1, step.count,
-               std::to_string(step.report->estimate.particles) + " particles" +
-                   (step.report->estimate.converged ? ", converged" : ""));
-    if (args.verbose) {
-      const CorrectionReport& r = *step.report;
-      std::string err;
-      if (session->groundtruth && r.estimate.particles > 0) {
-        if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) {
-          char b[64];
-          std::snprintf(b, sizeof(b), " error %.2f m %.1f deg",
-                        (r.estimate.pose.translation() - gt->translation()).norm(),
-                        rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
-          err = b;
+  auto result = replay_session(
+      *session, **localizer,
+      [&](const ScanStep& step) {
+        bar.update(step.index + 1, step.count,
+                   std::to_string(step.report->estimate.particles) + " particles" +
+                       (step.report->estimate.converged ? ", converged" : ""));
+        if (args.verbose) {
+          const CorrectionReport& r = *step.report;
+          std::string err;
+          if (session->groundtruth && r.estimate.particles > 0) {
+            if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) {
+              char b[64];
+              std::snprintf(b, sizeof(b), " error %.2f m %.1f deg",
+                            (r.estimate.pose.translation() - gt->translation()).norm(),
+                            rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
+              err = b;
+            }
+          }
+          std::fprintf(
+              stderr,
+              "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f wall %.0f gain %.2f "
+              "cov %.3f/%.3f particles %d "
+              "modes %zu %s%s\n",
+              step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share, r.visible_wall,
+              r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
+              r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
         }
-      }
-      std::fprintf(
-          stderr,
-          "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f wall %.0f gain %.2f "
-          "cov %.3f/%.3f particles %d "
-          "modes %zu %s%s\n",
-          step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share, r.visible_wall,
-          r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
-          r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
-    }
-    if (args.render_dir.empty() || !render_error.empty()) return;
-    ScanFigureInput fig;
-    fig.map = &map.value();
-    fig.localizer = step.localizer;
-    fig.scan = step.scan;
-    fig.report = step.report;
-    fig.index = step.index;
-    if (session->groundtruth) {
-      if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) fig.groundtruth = *gt;
-    }
-    char name[32];
-    std::snprintf(name, sizeof(name), "scan_%04d.png", step.index);
-    if (Status s = render_scan_figure(std::filesystem::path(args.render_dir) / name, fig); !s.ok()) {
-      render_error = s.error().message;
-    }
-  });
+        if (args.render_dir.empty() || !render_error.empty()) return;
+        ScanFigureInput fig;
+        fig.map = &map.value();
+        fig.localizer = step.localizer;
+        fig.scan = step.scan;
+        fig.report = step.report;
+        fig.index = step.index;
+        if (session->groundtruth) {
+          if (auto gt = interpolate_pose(*session->groundtruth, step.t); gt.ok()) fig.groundtruth = *gt;
+        }
+        char name[32];
+        std::snprintf(name, sizeof(name), "scan_%04d.png", step.index);
+        if (Status s = render_scan_figure(std::filesystem::path(args.render_dir) / name, fig); !s.ok()) {
+          render_error = s.error().message;
+        }
+      },
+      *loader);
   bar.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!result.ok()) {
@@ -106,6 +119,7 @@ int run(const ReplayArgs& args) {
   std::printf("replayed %zu scans in %.2f s (%.0f ms per scan); wrote %zu estimates to %s\n",
               session->scans.size(), seconds, 1000.0 * seconds / std::max<size_t>(1, session->scans.size()),
               result->estimates.size(), args.out.c_str());
+  if (std::string line = image_stats.summary(); !line.empty()) std::printf("%s\n", line.c_str());
   if (session->groundtruth && !result->estimates.empty()) {
     if (auto ev = evaluate_trajectory(*session->groundtruth, result->estimates); ev.ok()) {
       std::printf(
@@ -131,6 +145,7 @@ void register_replay_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--render", args->render_dir, "write one PNG per scan into this folder");
   cmd->add_flag("-v,--verbose", args->verbose,
                 "print one line per scan (filter state, error when ground truth exists)");
+  args->image.add_to(*cmd);
   args->flags.add_to(*cmd);
   cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
 }

@@ -1,0 +1,162 @@
+#include "core/scan/image_scan_builder.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "core/camera/debayer.hpp"
+#include "core/stereo/disparity_matcher.hpp"
+#include "core/stereo/reprojection.hpp"
+#include "core/stereo/stereo_rectifier.hpp"
+
+namespace lineloc {
+
+ScanStageTimes& ScanStageTimes::operator+=(const ScanStageTimes& o) {
+  decode += o.decode;
+  rectify += o.rectify;
+  disparity += o.disparity;
+  classify += o.classify;
+  reproject += o.reproject;
+  return *this;
+}
+
+// Buffers of one view, reused scan after scan so the steady state does not allocate images.
+struct ImageScanBuilder::Workspace {
+  BayerPlanes planes;
+  cv::Mat left_bgr, right_bgr, scratch;
+  cv::Mat left_rect, right_rect;
+  cv::Mat left_gray, right_gray;
+  cv::Mat disparity;
+  cv::Mat probability;
+  ClassifierWorkspace classifier;
+  std::vector<StereoPoint> points;
+  std::vector<ScanPoint> out;
+  ScanStageTimes times;
+  Status status = ok_status();
+};
+
+struct ImageScanBuilder::Impl {
+  CameraDescription camera;
+  ImageScanOptions options;
+  std::shared_ptr<const BuildingClassifier> classifier;
+  StereoRectifier rectifier;
+  std::vector<DisparityMatcher> matchers;  // one per view: a matcher keeps per-call buffers
+  PairSensors sensors;
+  std::vector<Workspace> workspaces;
+};
+
+ImageScanBuilder::ImageScanBuilder() = default;
+ImageScanBuilder::~ImageScanBuilder() = default;
+
+Result<std::unique_ptr<ImageScanBuilder>> ImageScanBuilder::create(
+    const CameraDescription& camera, const ImageScanOptions& options,
+    std::shared_ptr<const BuildingClassifier> classifier) {
+  if (!camera.T_head_camera || !camera.T_base_head) {
+    return Error{"camera description: T_head_camera and T_base_head are needed to build scans from frames"};
+  }
+  if (Status s = validate(options.stereo); !s.ok()) return s.error();
+  auto rectifier = StereoRectifier::create(camera, options.stereo.scale);
+  if (!rectifier.ok()) return rectifier.error();
+  // Fail now on bad matcher options rather than at the first scan.
+  if (auto matcher = DisparityMatcher::create(options.stereo.disparity); !matcher.ok())
+    return matcher.error();
+  std::unique_ptr<ImageScanBuilder> b(new ImageScanBuilder());
+  b->impl_ = std::make_unique<Impl>(
+      Impl{camera, options, std::move(classifier), std::move(*rectifier), {}, sensors_of(camera.pair), {}});
+  return b;
+}
+
+Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, DisparityMatcher& matcher,
+                                    const StageClock& clock) const {
+  const Impl& im = *impl_;
+  double t0 = clock();
+  if (view.layout.width != im.camera.image_size.width || view.layout.height != im.camera.image_size.height) {
+    return Error{"frame is " + std::to_string(view.layout.width) + "x" + std::to_string(view.layout.height) +
+                 " but the calibration is for " + std::to_string(im.camera.image_size.width) + "x" +
+                 std::to_string(im.camera.image_size.height)};
+  }
+  if (Status s = deinterleave_frame(view.bytes, view.layout, ws.planes); !s.ok()) return s;
+  const DebayerResolution res =
+      im.options.stereo.scale < 0.75 ? im.options.debayer_half : DebayerResolution::kFull;
+  if (Status s = debayer_sensor(ws.planes, im.sensors.left, im.camera.bayer, res, ws.left_bgr, ws.scratch);
+      !s.ok())
+    return s;
+  if (Status s = debayer_sensor(ws.planes, im.sensors.right, im.camera.bayer, res, ws.right_bgr, ws.scratch);
+      !s.ok())
+    return s;
+  double t1 = clock();
+  ws.times.decode += t1 - t0;
+
+  if (Status s = im.rectifier.rectify(ws.left_bgr, ws.right_bgr, ws.left_rect, ws.right_rect); !s.ok())
+    return s;
+  cv::cvtColor(ws.left_rect, ws.left_gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(ws.right_rect, ws.right_gray, cv::COLOR_BGR2GRAY);
+  double t2 = clock();
+  ws.times.rectify += t2 - t1;
+
+  if (Status s = matcher.compute(ws.left_gray, ws.right_gray, ws.disparity); !s.ok()) return s;
+  double t3 = clock();
+  ws.times.disparity += t3 - t2;
+
+  int window = 1;
+  if (im.classifier) {
+    if (Status s = im.classifier->classify(ws.left_rect, ws.probability, ws.classifier); !s.ok()) return s;
+    window = im.classifier->window();
+  }
+  double t4 = clock();
+  ws.times.classify += t4 - t3;
+
+  if (Status s = reproject_disparity(ws.disparity, im.rectifier.geometry(), im.options.stereo.reprojection,
+                                     ws.points);
+      !s.ok())
+    return s;
+  const Eigen::Isometry3f base_from_cam = base_from_camera(im.camera, view.pan, view.tilt).cast<float>();
+  ws.out.clear();
+  for (const StereoPoint& p : ws.points) {
+    const Eigen::Vector3f b = base_from_cam * Eigen::Vector3f(p.xyz[0], p.xyz[1], p.xyz[2]);
+    float building = 1.0f;
+    if (im.classifier) {
+      const int r = std::min(p.v / window, ws.probability.rows - 1);
+      const int c = std::min(p.u / window, ws.probability.cols - 1);
+      building = ws.probability.at<float>(r, c);
+    }
+    ws.out.push_back(ScanPoint{b.x(), b.y(), b.z(), building});
+  }
+  ws.times.reproject += clock() - t4;
+  return ok_status();
+}
+
+Result<OmniScan> ImageScanBuilder::build(std::span<const RawView> views, double t, const Executor& executor,
+                                         const StageClock& clock, ScanStageTimes* times) {
+  Impl& im = *impl_;
+  while (im.workspaces.size() < views.size()) {
+    auto matcher = DisparityMatcher::create(im.options.stereo.disparity);
+    if (!matcher.ok()) return matcher.error();
+    im.matchers.push_back(std::move(*matcher));
+    im.workspaces.emplace_back();
+  }
+  const int n = static_cast<int>(views.size());
+  executor.parallel_for(n, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      Workspace& ws = im.workspaces[i];
+      ws.times = {};
+      ws.status = build_view(views[i], ws, im.matchers[i], clock);
+    }
+  });
+  OmniScan scan;
+  scan.t = t;
+  size_t total = 0;
+  for (int i = 0; i < n; ++i) {
+    const Workspace& ws = im.workspaces[i];
+    if (!ws.status.ok()) return Error{"view " + std::to_string(i) + ": " + ws.status.error().message};
+    total += ws.out.size();
+  }
+  scan.points.reserve(total);
+  for (int i = 0; i < n; ++i) {
+    const Workspace& ws = im.workspaces[i];
+    scan.points.insert(scan.points.end(), ws.out.begin(), ws.out.end());
+    if (times) *times += ws.times;
+  }
+  return scan;
+}
+
+}  // namespace lineloc
