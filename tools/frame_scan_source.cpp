@@ -123,8 +123,8 @@ void ImagePathFlags::add_to(CLI::App& cmd) {
       ->check(CLI::IsMember({"auto", "frames", "scans"}))
       ->capture_default_str();
   cmd.add_option("--model", model,
-                 "building classifier for the image path (default: config/classifier/sim.yaml for "
-                 "simulated sessions, config/classifier/camvid.yaml otherwise)");
+                 "building classifier for the image path (default: config/classifier/camvid.yaml; for "
+                 "simulated sessions config/classifier/sim.yaml when it exists)");
   cmd.add_option("--camera", camera, "camera description for the image path (default: the session's)");
   cmd.add_option("--stereo-options", stereo_options, "YAML with a `stereo:` section (image path)");
 }
@@ -158,9 +158,12 @@ Result<ScanLoader> make_scan_loader(const ImagePathFlags& flags, bool no_classif
   fo.use_classifier = !no_classifier;
   if (!flags.model.empty()) {
     fo.model = flags.model;
+  } else if (std::filesystem::exists(session.dir / "world.yaml") &&
+             std::filesystem::exists(default_sim_classifier_path())) {
+    // A model trained on rendered images suits rendered sessions (they carry the simulator's world.yaml).
+    fo.model = default_sim_classifier_path();
   } else {
-    fo.model = std::filesystem::exists(session.dir / "world.yaml") ? default_sim_classifier_path()
-                                                                   : default_classifier_path();
+    fo.model = default_classifier_path();
   }
   fo.stereo_yaml = flags.stereo_options;
   auto opened = FrameScanSource::open(session, fo);

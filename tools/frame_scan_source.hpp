@@ -64,8 +64,8 @@ struct ImagePathStats {
 
 // A scan loader for replay_session: through the image path when the flags and the session say so (then
 // `holder` keeps the source alive and `stats` collects timings), else empty (the PLYs are read).
-// Rendered sessions (they carry the simulator's world.yaml) default to the classifier trained on
-// rendered images, recorded ones to the CamVid model.
+// The classifier defaults to config/classifier/camvid.yaml, or for rendered sessions (they carry the
+// simulator's world.yaml) to config/classifier/sim.yaml when that model exists.
 Result<ScanLoader> make_scan_loader(const ImagePathFlags& flags, bool no_classifier, const Session& session,
                                     std::unique_ptr<FrameScanSource>& holder, ImagePathStats& stats);
 

@@ -18,7 +18,9 @@ struct ReprojectionOptions {
   double min_range = 2.0;
   double max_range = 40.0;
   double sigma_disparity_px = 0.5;  // matching noise, for the per-point range sigma
-  int stride = 1;                   // use every stride-th pixel in u and v
+  // Every stride-th pixel in u and v: 2 keeps a point per 2x2 pixels, at 20 m still 4 cm apart, far below
+  // the 0.1 m grid the localizer votes into, and a quarter of the points to move and score.
+  int stride = 2;
 };
 
 Status validate(const ReprojectionOptions& options);

@@ -23,6 +23,7 @@ TEST(Reprojection, KnownDisparityGivesDepthFbOverD) {
   cv::Mat d(g.size, CV_32FC1, cv::Scalar(10.0f));
   d.at<float>(5, 7) = std::numeric_limits<float>::infinity();
   ReprojectionOptions o;
+  o.stride = 1;
   o.sigma_disparity_px = 0.5;
   std::vector<StereoPoint> pts;
   ASSERT_TRUE(reproject_disparity(d, g, o, pts).ok());
@@ -41,6 +42,7 @@ TEST(Reprojection, RangeCutAndStride) {
   cv::Mat d(g.size, CV_32FC1, cv::Scalar(10.0f));  // Z = 10 m
   d(cv::Rect(0, 0, 32, 48)).setTo(2.0f);           // Z = 50 m: beyond max_range
   ReprojectionOptions o;
+  o.stride = 1;
   o.max_range = 40.0;
   std::vector<StereoPoint> pts;
   ASSERT_TRUE(reproject_disparity(d, g, o, pts).ok());
@@ -81,6 +83,7 @@ TEST(Reprojection, RejectsWrongInputs) {
   cv::Mat wrong_type(g.size, CV_16SC1, cv::Scalar(1));
   EXPECT_FALSE(reproject_disparity(wrong_type, g, ReprojectionOptions{}, pts).ok());
   ReprojectionOptions o;
+  o.stride = 1;
   o.max_range = 1.0;  // below min_range
   cv::Mat d(g.size, CV_32FC1, cv::Scalar(1));
   auto s = reproject_disparity(d, g, o, pts);
