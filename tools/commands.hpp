@@ -20,11 +20,11 @@ void register_probe_command(CLI::App& app, CommandContext& ctx);   // probe (dev
 void register_camera_command(CLI::App& app, CommandContext& ctx);  // camera (grab frames through the decoder)
 void register_ptu_command(CLI::App& app, CommandContext& ctx);     // ptu (Biclops pan-tilt head)
 void register_odom_command(CLI::App& app, CommandContext& ctx);    // odom (CAN wheel odometry)
-void register_disparity_command(CLI::App& app, CommandContext& ctx);    // disparity (stereo pair -> PFM)
-void register_stereo_eval_command(CLI::App& app, CommandContext& ctx);  // stereo-eval (Middlebury score)
+void register_disparity_command(CLI::App& app, CommandContext& ctx);         // disparity (stereo pair -> PFM)
+void register_stereo_eval_command(CLI::App& app, CommandContext& ctx);       // stereo-eval (Middlebury score)
 void register_train_classifier_command(CLI::App& app, CommandContext& ctx);  // train-classifier
 void register_classify_command(CLI::App& app, CommandContext& ctx);          // classify (building mask)
 void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
-void register_calibrate_command(CLI::App& app, CommandContext& ctx);  // calibrate (chessboard stereo)
+void register_calibrate_command(CLI::App& app, CommandContext& ctx);         // calibrate (chessboard stereo)
 
 }  // namespace lineloc::tools
