@@ -10,7 +10,7 @@ namespace {
 // A mosaic of a uniform colour (b, g, r) with the given tile: every sample holds its channel's value.
 std::vector<uint8_t> uniform_mosaic(int w, int h, BayerTile tile, cv::Vec3b bgr) {
   // Channel (0 = B, 1 = G, 2 = R) of each tile position, first row then second row.
-  int channel[4];
+  int channel[4] = {1, 0, 2, 1};  // GBRG
   switch (tile) {
     case BayerTile::kGBRG:
       channel[0] = 1, channel[1] = 0, channel[2] = 2, channel[3] = 1;
