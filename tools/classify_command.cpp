@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/classifier/atomic_write.hpp"
 #include "core/classifier/building_classifier.hpp"
+#include "core/common/atomic_write.hpp"
 #include "tools/classifier_dataset.hpp"
 #include "tools/commands.hpp"
 

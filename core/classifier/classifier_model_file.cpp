@@ -11,8 +11,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/classifier/atomic_write.hpp"
 #include "core/classifier/building_classifier.hpp"
+#include "core/common/atomic_write.hpp"
 
 namespace lineloc {
 namespace {

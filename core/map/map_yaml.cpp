@@ -1,5 +1,7 @@
 #include "core/map/map_yaml.hpp"
 
+#include "core/common/atomic_write.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <sys/stat.h>
@@ -263,34 +265,6 @@ Status check_savable(const LineMap& map) {
   return ok_status();
 }
 
-Status write_atomically(const std::filesystem::path& path, const std::string& bytes) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string temp = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) return Error{path.string() + ": cannot create a temporary file: " + std::strerror(errno)};
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  const int write_errno = errno;
-  // mkstemp creates 0600; a map is an ordinary document.
-  ::fchmod(fd, 0644);
-  const bool written = done == bytes.size() && ::fsync(fd) == 0;
-  if (::close(fd) != 0 || !written) {
-    ::unlink(temp.c_str());
-    return Error{path.string() + ": write failed: " + std::strerror(written ? errno : write_errno)};
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(temp.c_str());
-    return Error{path.string() + ": cannot rename the temporary file into place: " + std::strerror(e)};
-  }
-  return ok_status();
-}
-
 }  // namespace
 
 std::string describe_drops(const MapLoadReport& report) {
@@ -370,7 +344,7 @@ Result<std::string> format_map_yaml(const LineMap& map) {
 Status save_map(const std::filesystem::path& path, const LineMap& map) {
   Result<std::string> text = format_map_yaml(map);
   if (!text) return Error{path.string() + ": " + text.error().message};
-  return write_atomically(path, *text);
+  return write_file_atomically(path, *text);
 }
 
 }  // namespace lineloc

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/common/atomic_write.hpp"
 #include "tools/render/canvas.hpp"
 
 namespace lineloc::tools {
@@ -106,29 +107,7 @@ Status Canvas::save_png(const std::filesystem::path& path) const {
   } catch (const cv::Exception& e) {
     return Error{path.string() + ": PNG encoding failed: " + e.what()};
   }
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string temp = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) return Error{path.string() + ": cannot create a temporary file: " + std::strerror(errno)};
-  ::fchmod(fd, 0644);  // mkstemp creates 0600; a picture is for everyone to look at
-  std::size_t done = 0;
-  while (done < png.size()) {
-    const ssize_t n = ::write(fd, png.data() + done, png.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  const int write_errno = errno;
-  if (::close(fd) != 0 || done != png.size()) {
-    ::unlink(temp.c_str());
-    return Error{path.string() + ": write failed: " + std::strerror(write_errno)};
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(temp.c_str());
-    return Error{path.string() + ": cannot move the image into place: " + std::strerror(e)};
-  }
-  return ok_status();
+  return write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace lineloc::tools

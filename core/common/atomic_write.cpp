@@ -1,4 +1,4 @@
-#include "core/classifier/atomic_write.hpp"
+#include "core/common/atomic_write.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,6 +1,5 @@
 // Whole-or-nothing file output: a temporary file in the same directory, flushed, then renamed over `path`.
-// On failure `path` is left as it was and the temporary file is removed. (core/map/map_yaml.cpp and
-// tools/render keep their own private copies of the same idea.)
+// On failure `path` is left as it was and the temporary file is removed. Used for maps, models and pictures.
 #pragma once
 
 #include <filesystem>
