@@ -83,6 +83,24 @@ target_compile_definitions(lineloc_tools PUBLIC LINELOC_VERSION="${PROJECT_VERSI
 add_executable(lineloc tools/main.cpp)
 target_link_libraries(lineloc PRIVATE lineloc_tools)
 
+# daemon/: linelocd, the only place with threads, queues, sockets, signals and systemd (DESIGN.md §1, §2).
+# Everything but main.cpp goes in a library the daemon tests link too.
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+find_package(spdlog REQUIRED)
+file(GLOB_RECURSE DAEMON_SOURCES CONFIGURE_DEPENDS daemon/*.cpp)
+list(FILTER DAEMON_SOURCES EXCLUDE REGEX ".*/daemon/main\\.cpp$")
+if(DAEMON_SOURCES)
+  add_library(lineloc_daemon STATIC ${DAEMON_SOURCES})
+  target_link_libraries(lineloc_daemon PUBLIC lineloc_drivers_sim lineloc_drivers lineloc_sim lineloc_core
+                        spdlog::spdlog PkgConfig::SYSTEMD Threads::Threads)
+  target_compile_definitions(lineloc_daemon PUBLIC LINELOC_DAEMON_VERSION="${PROJECT_VERSION}"
+                             LINELOC_DAEMON_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config")
+  if(EXISTS ${PROJECT_SOURCE_DIR}/daemon/main.cpp)
+    add_executable(linelocd daemon/main.cpp)
+    target_link_libraries(linelocd PRIVATE lineloc_daemon)
+  endif()
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

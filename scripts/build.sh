@@ -4,5 +4,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
-cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINELOC_WERROR=ON >/dev/null
+# ccache, when installed, makes rebuilds in several checkouts cheap; nothing depends on it.
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLINELOC_WERROR=ON "${launcher[@]}" >/dev/null
 ninja -C "$root/build" -j"$(nproc)" "$@"

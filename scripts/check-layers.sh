@@ -15,5 +15,6 @@ check core 'thread>|mutex>|condition_variable>|future>|chrono>|termios\.h|linux/
   'threads, clocks, devices, sockets, logging or outer layers'
 check sim 'drivers/|daemon/|tools/|thread>|spdlog/' 'drivers, daemon, tools, threads or logging'
 [ -d drivers ] && check drivers 'daemon/|tools/' 'daemon or tools'
+check tools 'daemon/' 'the daemon (clients speak the socket protocol through core/protocol)'
 [ $fail -eq 0 ] && echo "layer rule: ok"
 exit $fail

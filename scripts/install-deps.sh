@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libdc1394-dev libusb-1.0-0-dev clang
+  libdc1394-dev libusb-1.0-0-dev libsystemd-dev clang
 )
 missing=()
 for p in "${packages[@]}"; do

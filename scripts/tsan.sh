@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The driver tests (the code that crosses threads: drivers, their simulators, the hotplug wiring) under
-# ThreadSanitizer: builds only driver_tests (no tools/) in build-tsan/ and runs its CTest tests (label
-# drivers). Any race report fails the test that raised it (halt_on_error) and the script; a failure without
+# The driver and daemon tests (the code that crosses threads: drivers, their simulators, the hotplug wiring,
+# the daemon's threads and socket service) under ThreadSanitizer: builds only driver_tests and daemon_tests
+# (no tools/) in build-tsan/ and runs their CTest tests (labels drivers, daemon). Any race report fails the test that raised it (halt_on_error) and the script; a failure without
 # one (a timing budget missed under instrumentation) is retried once.
 # Kernels with more mmap randomization than this TSan runtime knows ("unexpected memory mapping") need ASLR
 # off: then the build (gtest discovery runs the binary) and the tests run under `setarch -R`.
@@ -30,9 +30,12 @@ if ! "$probe" >/dev/null 2>&1; then
   fi
 fi
 
-"${run[@]}" ninja -C "$build" -j"$(nproc)" driver_tests
+targets=(driver_tests)
+# grep without -q reads to the end, so ninja never dies of SIGPIPE under pipefail.
+ninja -C "$build" -t targets all | grep '^daemon_tests:' >/dev/null && targets+=(daemon_tests)
+"${run[@]}" ninja -C "$build" -j"$(nproc)" "${targets[@]}"
 log="$build/ctest-drivers.log"
-if ! "${run[@]}" ctest --test-dir "$build" -L drivers -j"$(nproc)" --output-on-failure "$@" 2>&1 | tee "$log"; then
+if ! "${run[@]}" ctest --test-dir "$build" -L 'drivers|daemon' -j"$(nproc)" --output-on-failure "$@" 2>&1 | tee "$log"; then
   # A race report fails for good. Other failures here are the simulators' real-time budgets missed under
   # instrumentation (e.g. a Biclops homing that overruns to the limit switch): those get one more try.
   if grep -q "WARNING: ThreadSanitizer" "$log"; then

@@ -12,6 +12,17 @@ add_executable(driver_tests $<TARGET_OBJECTS:driver_test_objects>)
 target_link_libraries(driver_tests PRIVATE lineloc_drivers_sim lineloc_drivers GTest::gtest GTest::gtest_main)
 gtest_discover_tests(driver_tests TEST_PREFIX "drivers." PROPERTIES LABELS drivers DISCOVERY_TIMEOUT 120)
 
+# The daemon's tests (tests/unit/daemon/): threads, queues and sockets, so a binary of their own (label
+# daemon, names prefixed "daemon.") that the ASan and TSan builds compile without tools/.
+file(GLOB_RECURSE DAEMON_TEST_SOURCES CONFIGURE_DEPENDS unit/daemon/*_test.cpp)
+if(DAEMON_TEST_SOURCES AND TARGET lineloc_daemon)
+  add_executable(daemon_tests ${DAEMON_TEST_SOURCES} ${UNIT_SUPPORT_SOURCES})
+  target_link_libraries(daemon_tests PRIVATE lineloc_daemon GTest::gtest GTest::gtest_main)
+  target_compile_definitions(daemon_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+                             LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(daemon_tests TEST_PREFIX "daemon." PROPERTIES LABELS daemon DISCOVERY_TIMEOUT 120)
+endif()
+
 # One unit-test binary: every tests/unit/**/*_test.cpp.
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
 list(REMOVE_ITEM UNIT_TEST_SOURCES ${DRIVER_TEST_SOURCES})  # they come from driver_test_objects
@@ -27,6 +38,16 @@ foreach(script ${CLI_TEST_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:lineloc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+endforeach()
+
+# Integration tests (tests/integration/*.sh): the real linelocd and lineloc binaries with the simulated
+# devices over real fds and the real socket. Arguments: linelocd, lineloc, the source folder.
+file(GLOB INTEGRATION_TEST_SCRIPTS CONFIGURE_DEPENDS integration/*.sh)
+foreach(script ${INTEGRATION_TEST_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME integration.${name} COMMAND bash ${script} $<TARGET_FILE:linelocd> $<TARGET_FILE:lineloc>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
 
 # Acceptance runs (many simulated sessions): label "replay"; slow, run by the README's test command too.
