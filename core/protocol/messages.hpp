@@ -1,0 +1,98 @@
+// The typed messages of socket protocol v1 (DESIGN.md §5): what the daemon publishes (VERSION, POSE,
+// STATUS, ERROR) and what clients ask for (watch, poll, status, set_pose, global). Plain data shared by the
+// daemon and its clients; the JSON-lines codec that turns them into bytes and back is
+// core/protocol/codec.hpp. Angles are radians here; the wire carries them as the protocol says.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace lineloc::protocol {
+
+inline constexpr int kProtoMajor = 1;
+inline constexpr int kProtoMinor = 0;
+inline constexpr std::size_t kMaxRequestLine = 4096;  // bytes, without the '\n'
+inline constexpr int kMaxClients = 64;
+
+struct VersionMessage {
+  std::string release;  // e.g. "0.1.0"
+  int proto_major = kProtoMajor;
+  int proto_minor = kProtoMinor;
+};
+
+enum class PoseSource { kScan, kOdom };
+
+struct PoseMessage {
+  uint64_t seq = 0;   // increases by one per POSE published, across sources
+  double t = 0;       // unix seconds of the data the pose is for
+  double t_mono = 0;  // CLOCK_MONOTONIC seconds of the same instant
+  double x = 0, y = 0, theta = 0;
+  std::array<double, 9> cov{};  // row-major over x, y, theta
+  PoseSource source = PoseSource::kScan;
+  bool converged = false;
+  int particles = 0;
+  double neff = 0;
+};
+
+// One driver's line of STATUS.
+struct DriverStatus {
+  std::string name;     // "camera", "pantilt", "odometry"
+  std::string kind;     // "dc1394", "sim", "replay", "serial", "can", "unix"...
+  std::string state;    // "ok" | "degraded" | "down"
+  double rate_hz = 0;   // data rate over the last few seconds
+  uint64_t frames = 0;  // the common counters of drivers/common/health.hpp
+  uint64_t errors = 0;
+  uint64_t retries = 0;
+  uint64_t drops = 0;
+  uint64_t reconnects = 0;
+  double last_data_age_s = -1;  // negative: never
+  std::string detail;           // last error or other short note; empty when none
+};
+
+struct QueueStatus {
+  std::string name;
+  uint64_t capacity = 0;
+  uint64_t high_water = 0;  // most items it ever held
+  uint64_t full = 0;        // pushes refused because it was full
+};
+
+struct StatusMessage {
+  double t = 0;
+  double t_mono = 0;
+  std::string profile;  // "hardware" | "sim" | "replay"
+  std::string state;    // "starting" | "ok" | "degraded"
+  std::vector<DriverStatus> drivers;
+  std::vector<QueueStatus> queues;
+  uint64_t scans = 0;            // OmniScans localized
+  uint64_t scans_abandoned = 0;  // sweeps that could not complete
+  double last_scan_duration_s = 0;
+  bool converged = false;
+  int clients = 0;
+  std::vector<std::string> notes;  // e.g. "SCHED_FIFO refused for camera: Operation not permitted"
+};
+
+struct ErrorMessage {
+  std::string message;
+};
+
+// Requests.
+struct WatchRequest {
+  bool enable = true;
+};
+struct PollRequest {};
+struct StatusRequest {};
+struct SetPoseRequest {
+  double x = 0, y = 0;
+  std::optional<double> theta;               // absent: orientation unknown
+  double sigma_xy = 1.0;                     // metres
+  double sigma_theta = 0.17453292519943295;  // radians (10 deg), used when theta is given
+};
+struct GlobalRequest {};
+
+using Request = std::variant<WatchRequest, PollRequest, StatusRequest, SetPoseRequest, GlobalRequest>;
+
+}  // namespace lineloc::protocol
