@@ -1,0 +1,239 @@
+#include "daemon/linelocd.hpp"
+
+#include <cmath>
+#include <ctime>
+
+#include "core/camera/camera_description.hpp"
+#include "core/classifier/building_classifier.hpp"
+#include "core/common/executor.hpp"
+#include "core/map/map_yaml.hpp"
+#include "core/mcl/localizer.hpp"
+#include "core/scan/image_scan_builder.hpp"
+#include "core/stereo/stereo_options_yaml.hpp"
+#include "daemon/devices.hpp"
+#include "drivers/common/health.hpp"
+
+namespace lineloc::daemon {
+
+const char* thread_name(ThreadId id) {
+  switch (id) {
+    case ThreadId::kOdometry:
+      return "odometry";
+    case ThreadId::kPanTilt:
+      return "pantilt";
+    case ThreadId::kCamera:
+      return "camera";
+    case ThreadId::kAcquisition:
+      return "acquisition";
+    case ThreadId::kLocalization:
+      return "localization";
+    case ThreadId::kPose:
+      return "pose";
+    case ThreadId::kReplay:
+      return "replay";
+    case ThreadId::kCount:
+      break;
+  }
+  return "?";
+}
+
+Linelocd::Linelocd(const DaemonConfig& config) : config_(config) {}
+
+Linelocd::~Linelocd() { stop(); }
+
+Result<std::unique_ptr<Linelocd>> Linelocd::create(const DaemonConfig& config) {
+  std::unique_ptr<Linelocd> d(new Linelocd(config));
+  auto map = load_map(config.localization.map);
+  if (!map.ok()) return map.error();
+  d->map_ = std::make_unique<LineMap>(std::move(*map));
+  // Correction and stereo are data-parallel through OpenCV's pool (DESIGN.md §1: core takes an executor).
+  d->executor_ = std::make_unique<OpenCvExecutor>();
+  auto localizer =
+      Localizer::create(*d->map_, config.localization.options, config.localization.seed, *d->executor_);
+  if (!localizer.ok()) return Error{config.localization.map.string() + ": " + localizer.error().message};
+  d->localizer_ = std::move(*localizer);
+
+  const bool image_path = config.profile != "replay" || !config.camera.description.empty();
+  if (image_path && !config.camera.description.empty()) {
+    auto camera = read_camera_description(config.camera.description);
+    if (!camera.ok()) return camera.error();
+    ImageScanOptions options;
+    if (!config.camera.stereo.empty()) {
+      auto stereo = load_stereo_options(config.camera.stereo);
+      if (!stereo.ok()) return stereo.error();
+      options.stereo = *stereo;
+    }
+    std::shared_ptr<const BuildingClassifier> classifier;
+    if (!config.camera.classifier.empty()) {
+      auto c = BuildingClassifier::load(config.camera.classifier);
+      if (!c.ok()) return c.error();
+      classifier = std::make_shared<const BuildingClassifier>(std::move(*c));
+    }
+    auto sensors = sensor_map_for(*camera, ColourCoding::kRgb8);
+    if (!sensors.ok()) return Error{config.camera.description.string() + ": " + sensors.error().message};
+    // Format7 mode 3 at the calibration's resolution, RGB8: all three sensors (DESIGN.md §3).
+    d->frame_layout_ =
+        RawFrameLayout{ColourCoding::kRgb8, camera->image_size.width, camera->image_size.height, *sensors};
+    auto builder = ImageScanBuilder::create(*camera, options, classifier);
+    if (!builder.ok()) return Error{config.camera.description.string() + ": " + builder.error().message};
+    d->scan_builder_ = std::move(*builder);
+  }
+  return d;
+}
+
+Status Linelocd::start(std::function<bool(const protocol::PoseMessage&)> publish,
+                       std::function<void(ThreadId)> beat) {
+  if (started_.exchange(true)) return Error{"linelocd: already started"};
+  publish_ = std::move(publish);
+  beat_ = std::move(beat);
+  if (config_.profile != "replay") {
+    auto devices = DaemonDevices::create(config_);
+    if (!devices.ok()) return devices.error();
+    devices_ = std::move(*devices);
+    if (!start_pose_) start_pose_ = devices_->profile_start();
+  }
+  if (!start_pose_) start_pose_ = config_.localization.initial_pose;
+  localizer_->reset(start_pose_);
+  spawn(ThreadId::kPose, &Linelocd::pose_thread);
+  spawn(ThreadId::kLocalization, &Linelocd::localization_thread);
+  if (config_.profile == "replay") {
+    spawn(ThreadId::kReplay, &Linelocd::replay_thread);
+  } else {
+    spawn(ThreadId::kOdometry, &Linelocd::odometry_thread);
+    spawn(ThreadId::kCamera, &Linelocd::camera_thread);
+    spawn(ThreadId::kPanTilt, &Linelocd::pantilt_thread);
+    spawn(ThreadId::kAcquisition, &Linelocd::acquisition_thread);
+  }
+  return ok_status();
+}
+
+void Linelocd::spawn(ThreadId id, void (Linelocd::*body)()) {
+  threads_.emplace_back([this, body] { (this->*body)(); });
+  (void)id;
+}
+
+void Linelocd::stop() {
+  request_stop();
+  if (devices_) devices_->pantilt().cancel();  // a move in progress gives up soon
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
+  if (devices_) devices_->stop_sim();
+}
+
+std::optional<protocol::PoseMessage> Linelocd::latest_pose() const {
+  protocol::PoseMessage m;
+  if (!latest_.load(m)) return std::nullopt;
+  return m;
+}
+
+namespace {
+
+protocol::DriverStatus driver_status(const char* name, const char* kind, drivers::Health health,
+                                     const drivers::DriverCounters& c, int64_t now_ns) {
+  protocol::DriverStatus d;
+  d.name = name;
+  d.kind = kind;
+  d.state = drivers::to_string(health);
+  const auto s = c.snapshot();
+  d.frames = s.frames;
+  d.errors = s.errors;
+  d.retries = s.retries;
+  d.drops = s.drops;
+  d.reconnects = s.reconnects;
+  d.last_data_age_s = s.last_data_age_s(now_ns);
+  return d;
+}
+
+double unix_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+protocol::StatusMessage Linelocd::status() const {
+  protocol::StatusMessage m;
+  const int64_t now = drivers::monotonic_ns();
+  m.t = unix_now();
+  m.t_mono = 1e-9 * static_cast<double>(now);
+  m.profile = config_.profile;
+  if (devices_) {
+    const auto& cam = devices_->camera();
+    m.drivers.push_back(driver_status("camera", cam.kind(), cam.health(), cam.stats().driver, now));
+    const auto& ptu = devices_->pantilt();
+    m.drivers.push_back(driver_status("pantilt", "serial", ptu.health(), ptu.counters(), now));
+    const auto& odo = devices_->odometry();
+    const bool unix_bus = devices_->odometry_config().interface.rfind("unix:", 0) == 0;
+    m.drivers.push_back(
+        driver_status("odometry", unix_bus ? "unix" : "can", odo.health(now), odo.counters(), now));
+  }
+  m.queues = {
+      odometry_.status(),     sweep_requests_.status(), sweep_done_.status(), capture_requests_.status(),
+      capture_done_.status(), views_.status(),          scans_.status(),      commands_.status(),
+      updates_.status()};
+  m.scans = counters_.scans.load();
+  m.scans_abandoned = counters_.scans_abandoned.load();
+  m.last_scan_duration_s = counters_.last_scan_duration_s.load();
+  m.converged = counters_.converged.load();
+  bool degraded = false;
+  for (const auto& d : m.drivers) degraded = degraded || d.state != "ok";
+  m.state = !started_.load() ? "starting" : degraded ? "degraded" : "ok";
+  {
+    std::lock_guard<std::mutex> lock(notes_mutex_);
+    m.notes = notes_;
+  }
+  return m;
+}
+
+std::string Linelocd::status_line() const {
+  const auto s = status();
+  std::string line = s.state;
+  for (const auto& d : s.drivers) line += " " + d.name + "=" + d.state;
+  line += " scans=" + std::to_string(s.scans);
+  line += s.converged ? " converged" : " searching";
+  return line;
+}
+
+void Linelocd::add_note(std::string note) {
+  std::lock_guard<std::mutex> lock(notes_mutex_);
+  notes_.push_back(std::move(note));
+}
+
+Status Linelocd::set_pose(const protocol::SetPoseRequest& r) {
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !(r.sigma_xy > 0)) {
+    return Error{"set_pose: x, y must be finite and sigma_xy positive"};
+  }
+  const auto box = map_->extent();
+  const double margin = 100.0;
+  if (r.x < box.min.x() - margin || r.x > box.max.x() + margin || r.y < box.min.y() - margin ||
+      r.y > box.max.y() + margin) {
+    return Error{"set_pose: (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+                 ") is more than 100 m outside the map"};
+  }
+  LocalizerCommand c;
+  InitialPose p;
+  p.x = r.x;
+  p.y = r.y;
+  p.sigma_xy = r.sigma_xy;
+  if (r.theta) {
+    p.theta = *r.theta;
+    p.sigma_theta = r.sigma_theta;
+  }
+  c.pose = p;
+  if (!commands_.push(std::move(c)))
+    return Error{"set_pose: the localizer is busy (command queue full), retry"};
+  return ok_status();
+}
+
+Status Linelocd::global() {
+  LocalizerCommand c;
+  c.global = true;
+  if (!commands_.push(std::move(c)))
+    return Error{"global: the localizer is busy (command queue full), retry"};
+  return ok_status();
+}
+
+}  // namespace lineloc::daemon

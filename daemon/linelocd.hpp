@@ -1,0 +1,144 @@
+// linelocd's core: the threads of DESIGN.md §2 wired to the drivers and the localizer. The main thread
+// creates it from a validated DaemonConfig, starts it, and supervises it (signals, sd_notify, watchdog); the
+// server thread calls it as a PoseService.
+//
+//   odometry thread (CAN driver) --OdometryIncrement--> [odometry] --> pose thread --POSE--> server thread
+//   acquisition --SweepRequest--> pan-tilt thread --CaptureRequest--> camera thread --CapturedView-->
+//   acquisition acquisition --ScanJob--> localization thread --PoseUpdate--> pose thread (replay profile: the
+//   replay thread stands in for the three driver threads and the acquisition)
+//
+// Thread context: create/start/stop on the main thread; the PoseService methods on the server thread;
+// status() on any thread. Every thread beats its heartbeat at least every 250 ms while healthy.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/camera/raw_frame_layout.hpp"
+#include "core/protocol/messages.hpp"
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/pipeline/channel.hpp"
+#include "daemon/pipeline/pipeline_messages.hpp"
+#include "daemon/pipeline/seqlock.hpp"
+#include "daemon/server/pose_service.hpp"
+#include "drivers/can_odometry/tick_integrator.hpp"
+
+namespace lineloc {
+class Localizer;
+class ImageScanBuilder;
+class LineMap;
+class Executor;
+}  // namespace lineloc
+namespace lineloc::drivers {
+class CameraSource;
+class CanOdometryDriver;
+}  // namespace lineloc::drivers
+namespace lineloc::drivers::biclops {
+class BiclopsDriver;
+}
+
+namespace lineloc::daemon {
+
+class DaemonDevices;  // the devices of the profile (real or simulated), daemon/devices.hpp
+
+enum class ThreadId { kOdometry, kPanTilt, kCamera, kAcquisition, kLocalization, kPose, kReplay, kCount };
+const char* thread_name(ThreadId id);
+
+struct DaemonCounters {
+  std::atomic<uint64_t> scans{0};
+  std::atomic<uint64_t> scans_abandoned{0};
+  std::atomic<uint64_t> sweeps{0};
+  std::atomic<uint64_t> view_retries{0};
+  std::atomic<uint64_t> poses_published{0};
+  std::atomic<uint64_t> publish_refused{0};
+  std::atomic<uint64_t> odometry_increments{0};
+  std::atomic<uint64_t> odometry_lost{0};  // increments the odometry channel refused
+  std::atomic<int64_t> last_scan_ns{0};
+  std::atomic<double> last_scan_duration_s{0};
+  std::atomic<bool> converged{false};
+};
+
+class Linelocd final : public PoseService {
+ public:
+  // Loads the map, camera, classifier and stereo options, builds the localizer and opens nothing yet: every
+  // configuration error (a bad camera.yaml, a corrupt model) is reported here, before any device starts.
+  static Result<std::unique_ptr<Linelocd>> create(const DaemonConfig& config);
+  ~Linelocd() override;
+
+  // Starts the devices and the threads. `publish` receives every POSE (from the pose thread only).
+  // `beat` is called by each thread at least every 250 ms (the watchdog's heartbeats).
+  Status start(std::function<bool(const protocol::PoseMessage&)> publish, std::function<void(ThreadId)> beat);
+  // Any thread: ask every thread to finish. stop() (main thread) joins them and saves the last pose.
+  void request_stop() { stop_.store(true, std::memory_order_release); }
+  void stop();
+  // True once the run is over by itself (sim: stop_after_scans reached; replay: the session ended).
+  bool finished() const { return finished_.load(std::memory_order_acquire); }
+
+  // PoseService (server thread).
+  std::optional<protocol::PoseMessage> latest_pose() const override;
+  protocol::StatusMessage status() const override;
+  Status set_pose(const protocol::SetPoseRequest& request) override;
+  Status global() override;
+
+  const DaemonConfig& config() const { return config_; }
+  const DaemonCounters& counters() const { return counters_; }
+  // One line of driver states for sd_notify STATUS=.
+  std::string status_line() const;
+  // Notes for STATUS (realtime refusals, warm start, ...); main thread before start, or the thread itself.
+  void add_note(std::string note);
+
+ private:
+  explicit Linelocd(const DaemonConfig& config);
+
+  void odometry_thread();
+  void pantilt_thread();
+  void camera_thread();
+  void acquisition_thread();
+  void localization_thread();
+  void pose_thread();
+  void replay_thread();
+  void spawn(ThreadId id, void (Linelocd::*body)());
+  void beat(ThreadId id) const {
+    if (beat_) beat_(id);
+  }
+  bool stopping() const { return stop_.load(std::memory_order_acquire); }
+
+  DaemonConfig config_;
+  std::unique_ptr<LineMap> map_;
+  std::unique_ptr<Executor> executor_;
+  std::unique_ptr<Localizer> localizer_;
+  std::unique_ptr<ImageScanBuilder> scan_builder_;
+  std::unique_ptr<DaemonDevices> devices_;
+  std::optional<InitialPose> start_pose_;
+  RawFrameLayout frame_layout_;  // what the camera sends (from camera.yaml)
+
+  Channel<drivers::OdometryIncrement, 1024> odometry_{"odometry"};
+  Channel<SweepRequest, 4> sweep_requests_{"sweep_requests"};
+  Channel<SweepDone, 4> sweep_done_{"sweep_done"};
+  Channel<CaptureRequest, 8> capture_requests_{"capture_requests"};
+  Channel<CaptureDone, 8> capture_done_{"capture_done"};
+  Channel<CapturedView, 16> views_{"views"};
+  Channel<ScanJob, 4> scans_{"scans"};
+  Channel<LocalizerCommand, 8> commands_{"commands"};
+  Channel<PoseUpdate, 8> updates_{"pose_updates"};
+
+  SeqLock<protocol::PoseMessage> latest_;
+  SeqLock<MotionState> motion_;
+  std::function<bool(const protocol::PoseMessage&)> publish_;
+  std::function<void(ThreadId)> beat_;
+  std::vector<std::thread> threads_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> finished_{false};
+  std::atomic<bool> started_{false};
+  DaemonCounters counters_;
+  mutable std::mutex notes_mutex_;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace lineloc::daemon
