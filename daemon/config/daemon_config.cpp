@@ -317,7 +317,11 @@ Result<DaemonConfig> parse_daemon_config(const std::string& yaml, const fs::path
   if (c.profile == "hardware" && c.camera.source == "sim-render") {
     return Error{top.section("camera").where("source") + ": sim-render needs the sim profile"};
   }
-  if (Status s = drivers::biclops::check_options(c.pantilt.options); !s.ok()) {
+  if (c.profile != "replay") {
+    c.pantilt.options.link.port = c.pantilt.port;
+  }
+  if (Status s = c.profile == "replay" ? ok_status() : drivers::biclops::check_options(c.pantilt.options);
+      !s.ok()) {
     return Error{source + ": pantilt: " + s.error().message};
   }
   if (Status s = validate(c.localization.options); !s.ok()) {
