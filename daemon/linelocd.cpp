@@ -11,6 +11,7 @@
 #include "core/scan/image_scan_builder.hpp"
 #include "core/stereo/stereo_options_yaml.hpp"
 #include "daemon/devices.hpp"
+#include "daemon/record/session_recorder.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
@@ -93,6 +94,10 @@ Status Linelocd::start(std::function<bool(const protocol::PoseMessage&)> publish
     if (!start_pose_) start_pose_ = devices_->profile_start();
   }
   if (!start_pose_) start_pose_ = config_.localization.initial_pose;
+  if (recorder_ && devices_ == nullptr)
+    return Error{
+        "--record: the replay profile plays a session; record with "
+        "the hardware or sim profile"};
   localizer_->reset(start_pose_);
   spawn(ThreadId::kPose, &Linelocd::pose_thread);
   spawn(ThreadId::kLocalization, &Linelocd::localization_thread);
@@ -121,6 +126,10 @@ void Linelocd::stop() {
   threads_.clear();
   if (devices_) devices_->stop_sim();
 }
+
+void Linelocd::set_recorder(std::unique_ptr<SessionRecorder> recorder) { recorder_ = std::move(recorder); }
+
+Status Linelocd::finish_recording() { return recorder_ ? recorder_->finish() : ok_status(); }
 
 std::optional<protocol::PoseMessage> Linelocd::latest_pose() const {
   protocol::PoseMessage m;

@@ -45,7 +45,8 @@ class BiclopsDriver;
 
 namespace lineloc::daemon {
 
-class DaemonDevices;  // the devices of the profile (real or simulated), daemon/devices.hpp
+class DaemonDevices;    // the devices of the profile (real or simulated), daemon/devices.hpp
+class SessionRecorder;  // daemon/record/session_recorder.hpp
 
 enum class ThreadId { kOdometry, kPanTilt, kCamera, kAcquisition, kLocalization, kPose, kReplay, kCount };
 const char* thread_name(ThreadId id);
@@ -90,6 +91,15 @@ class Linelocd final : public PoseService {
   const DaemonCounters& counters() const { return counters_; }
   // One line of driver states for sd_notify STATUS=.
   std::string status_line() const;
+  // Main thread, before start(): record the run as a session (linelocd --record DIR).
+  void set_recorder(std::unique_ptr<SessionRecorder> recorder);
+  // Main thread, after stop(): completes the recording; ok when there is none.
+  Status finish_recording();
+  // The start the localizer was given (warm start, config, sim); for the recording's session.yaml.
+  const std::optional<InitialPose>& start_pose() const { return start_pose_; }
+  // Main thread, before start(): start from this pose instead (a warm start from the saved state).
+  void set_start_pose(const InitialPose& pose) { start_pose_ = pose; }
+
   // Notes for STATUS (realtime refusals, warm start, ...); main thread before start, or the thread itself.
   void add_note(std::string note);
 
@@ -115,6 +125,7 @@ class Linelocd final : public PoseService {
   std::unique_ptr<Localizer> localizer_;
   std::unique_ptr<ImageScanBuilder> scan_builder_;
   std::unique_ptr<DaemonDevices> devices_;
+  std::unique_ptr<SessionRecorder> recorder_;
   std::optional<InitialPose> start_pose_;
   RawFrameLayout frame_layout_;  // what the camera sends (from camera.yaml)
 

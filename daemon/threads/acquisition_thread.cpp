@@ -13,6 +13,7 @@
 #include "core/common/executor.hpp"
 #include "core/scan/image_scan_builder.hpp"
 #include "daemon/linelocd.hpp"
+#include "daemon/record/session_recorder.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
@@ -120,6 +121,14 @@ void Linelocd::acquisition_thread() {
     }
     const int64_t t_scan = views[0].lease.frame().timestamp_ns;
     auto scan = scan_builder_->build(raw, unix_at(t_scan), per_view, mono_s);
+    if (scan.ok() && recorder_) {
+      std::array<RecordedView, kViews> rec;
+      for (int i = 0; i < kViews; ++i)
+        rec[i] = {&views[i].lease.frame(), views[i].pan_deg, views[i].tilt_deg};
+      if (Status s = recorder_->record_scan(unix_at(t_scan), rec, *scan); !s.ok()) {
+        spdlog::error("record: {}", s.error().message);
+      }
+    }
     for (auto& v : views) v.lease.reset();  // the buffers go back to the camera's pool
     if (!scan.ok()) {
       counters_.scans_abandoned.fetch_add(1, std::memory_order_relaxed);

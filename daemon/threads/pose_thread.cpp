@@ -10,6 +10,7 @@
 #include <ctime>
 
 #include "daemon/linelocd.hpp"
+#include "daemon/record/session_recorder.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
@@ -96,6 +97,7 @@ void Linelocd::pose_thread() {
           dt > 0 && (dist / dt > stopped_speed || std::abs(inc.delta.theta) / dt > M_PI / 180.0);
       if (moving || motion.last_motion_ns == 0) motion.last_motion_ns = inc.t_ns;
       motion.last_data_ns = inc.t_ns;
+      if (recorder_) recorder_->record_odometry(unix_at(inc.t_ns), motion.odom);
       moved = true;
       t_last = inc.t_ns;
     }
