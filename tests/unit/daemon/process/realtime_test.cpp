@@ -1,24 +1,20 @@
 #include "daemon/process/realtime.hpp"
 
 #include <gtest/gtest.h>
-#include <linux/capability.h>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <thread>
 
+#include "tests/unit/daemon/process/capabilities.hpp"
+
 namespace lineloc::daemon {
 namespace {
 
-// Runs `body` on a fresh thread, so that the test's own thread keeps its name, affinity and policy.
-template <typename Body>
-void on_new_thread(Body body) {
-  std::thread t(body);
-  t.join();
-}
+using testing::drop_capability_on_this_thread;
+using testing::on_new_thread;
 
 std::string thread_name() {
   char name[16] = {};
@@ -35,18 +31,6 @@ std::vector<int> thread_cpus() {
     if (CPU_ISSET(cpu, &set)) out.push_back(cpu);
   }
   return out;
-}
-
-// Drops `capability` from the calling thread's effective set (capabilities are per thread on Linux), so a
-// root test run sees the same refusals as an unprivileged daemon. False when it is still effective.
-bool drop_capability_on_this_thread(int capability) {
-  __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
-  __user_cap_data_struct data[2] = {};
-  if (syscall(SYS_capget, &header, data) != 0) return false;
-  data[capability / 32].effective &= ~(1u << (capability % 32));
-  if (syscall(SYS_capset, &header, data) != 0) return false;
-  if (syscall(SYS_capget, &header, data) != 0) return false;
-  return (data[capability / 32].effective & (1u << (capability % 32))) == 0;
 }
 
 // Lowers a soft limit for the test's duration (the process-wide limit; each test runs in its own process).
