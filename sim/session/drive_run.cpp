@@ -31,6 +31,7 @@ class Recorder {
     pose_ = integrate_arc(pose_, travel.left, travel.right, track_width_);
     odometry_.step(travel.left, travel.right);
     run_.wheel_steps.push_back(odometry_.last_measured());
+    run_.true_steps.push_back(pose_);
     run_.route_length += std::abs(vel.v) * kSimStep;
     ++steps_;
     if (steps_ % kStepsPerSample == 0) record();

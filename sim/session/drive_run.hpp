@@ -59,6 +59,10 @@ struct DrivenRun {
   // The measured wheel travel of every kSimStep from t0 (odometry[i] is the pose after step 5 i): what the
   // wheel encoders count, for the simulated CAN bus.
   std::vector<WheelOdometry::Travel> wheel_steps;
+  // The true pose after every kSimStep from t0 (true_steps[k] after step k + 1; before the first step the
+  // robot stands at `start`): the truth at the simulated CAN bus's rate, so its frames and the truth share
+  // one timeline exactly.
+  std::vector<Pose2> true_steps;
 };
 
 Status check_drive_options(const DriveOptions& options);
