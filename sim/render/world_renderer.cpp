@@ -105,10 +105,20 @@ Eigen::Isometry3d WorldRenderer::world_from_camera1(const ViewRequest& request) 
 
 RenderedView WorldRenderer::render(const ViewRequest& request) const {
   RenderedView view;
-  const RawFrameLayout l = layout();
-  view.raw.assign(expected_frame_bytes(l), 0);
+  view.raw.assign(expected_frame_bytes(layout()), 0);
   if (request.labels) view.labels = cv::Mat(camera_.image_size, CV_8UC1, cv::Scalar(0));
   if (request.clean_image) view.clean = cv::Mat(camera_.image_size, CV_8UC3, cv::Scalar::all(0));
+  render_views(request, view.raw, request.labels ? &view.labels : nullptr,
+               request.clean_image ? &view.clean : nullptr);
+  return view;
+}
+
+void WorldRenderer::render_raw(const ViewRequest& request, std::span<std::uint8_t> raw) const {
+  render_views(request, raw.first(expected_frame_bytes(layout())), nullptr, nullptr);
+}
+
+void WorldRenderer::render_views(const ViewRequest& request, std::span<std::uint8_t> raw, cv::Mat* labels,
+                                 cv::Mat* clean) const {
   const Lighting light = lighting_for_scan(seed_, request.scan);
   const Eigen::Isometry3d camera1 = world_from_camera1(request);
   const auto seed32 = static_cast<std::uint32_t>(seed_ ^ (seed_ >> 32));
@@ -116,18 +126,17 @@ RenderedView WorldRenderer::render(const ViewRequest& request) const {
     SensorTarget target;
     target.byte = byte_of_rig_[i];
     if (i == 0) {
-      target.labels = request.labels ? &view.labels : nullptr;
-      target.clean = request.clean_image ? &view.clean : nullptr;
+      target.labels = labels;
+      target.clean = clean;
     }
     const std::uint32_t stream = hash_ints(static_cast<std::int32_t>(request.scan), request.view, i, seed32);
-    render_sensor(rig_[i], camera1 * rig_[i].camera1_from_sensor, light, stream, target, view.raw);
+    render_sensor(rig_[i], camera1 * rig_[i].camera1_from_sensor, light, stream, target, raw);
   }
-  return view;
 }
 
 void WorldRenderer::render_sensor(const RigSensor& sensor, const Eigen::Isometry3d& world_from_sensor,
                                   const Lighting& light, std::uint32_t noise_stream,
-                                  const SensorTarget& target, std::vector<std::uint8_t>& raw) const {
+                                  const SensorTarget& target, std::span<std::uint8_t> raw) const {
   const int table_index = sensor.camera1_intrinsics ? 0 : 1;
   const RayTable& table = tables_[table_index];
   const Eigen::Matrix3f rotation = world_from_sensor.linear().cast<float>();

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <span>
 #include <vector>
 
 #include "core/camera/camera_description.hpp"
@@ -60,6 +61,10 @@ class WorldRenderer {
                                                        const std::string& camera_source = "camera");
 
   RenderedView render(const ViewRequest& request) const;
+  // The raw frame alone, written into `raw` (at least expected_frame_bytes(layout()); every byte of the
+  // frame is written), for a caller that owns its buffers (drivers/sim/rendered_camera_source.hpp); the
+  // request's labels and clean_image are ignored. Allocates only the per-sensor scene index.
+  void render_raw(const ViewRequest& request, std::span<std::uint8_t> raw) const;
 
   // Camera 1's pose in the world for a request (the optical frame: z forward, x right, y down).
   Eigen::Isometry3d world_from_camera1(const ViewRequest& request) const;
@@ -76,9 +81,11 @@ class WorldRenderer {
     cv::Mat* labels = nullptr;  // camera 1 only
     cv::Mat* clean = nullptr;
   };
+  void render_views(const ViewRequest& request, std::span<std::uint8_t> raw, cv::Mat* labels,
+                    cv::Mat* clean) const;
   void render_sensor(const RigSensor& sensor, const Eigen::Isometry3d& world_from_sensor,
                      const Lighting& light, std::uint32_t noise_stream, const SensorTarget& target,
-                     std::vector<std::uint8_t>& raw) const;
+                     std::span<std::uint8_t> raw) const;
 
   CameraDescription camera_;
   RenderOptions options_;
