@@ -7,6 +7,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <random>
@@ -52,6 +53,9 @@ Result<std::unique_ptr<SimCanBus>> SimCanBus::start(const SimCanBusOptions& opti
                                                     std::unique_ptr<CanFrameSource> source) {
   if (!source) return Error{"simulated CAN bus: no frame source"};
   if (!(options.rate_hz >= 0)) return Error{"simulated CAN bus: the rate must be >= 0"};
+  if (options.epoch_ns != 0 && !(options.rate_hz > 0)) {
+    return Error{"simulated CAN bus: a clocked bus (epoch_ns set) needs a rate > 0"};
+  }
   if (!(options.drop_probability >= 0 && options.drop_probability <= 1)) {
     return Error{"simulated CAN bus: the drop probability must be in [0, 1]"};
   }
@@ -97,14 +101,37 @@ void SimCanBus::run() {
   can_frame batch[kBatch];
   std::size_t batch_size = 0, batch_sent = 0;
   const std::size_t refill = period_ns > 0 ? 1 : kBatch;
+  const bool clocked = options_.epoch_ns != 0;
+  uint64_t taken = 0;  // source frames taken: the next one is due at epoch_ns + taken * period_ns
+  auto due_ns = [&](uint64_t k) { return options_.epoch_ns + static_cast<int64_t>(k) * period_ns; };
+  auto take = [&](can_frame& frame) {
+    if (!source_->next(frame)) {
+      exhausted_.store(true, std::memory_order_relaxed);
+      return false;
+    }
+    taken_.store(++taken, std::memory_order_relaxed);
+    return true;
+  };
+  // A clocked bus with nobody listening: the wheels turn on, and what they sent is gone.
+  auto lose_due_frames = [&] {
+    const int64_t now = monotonic_ns();
+    can_frame lost;
+    while (!exhausted_.load(std::memory_order_relaxed) && due_ns(taken) <= now && take(lost)) {
+      dropped_.fetch_add(1, std::memory_order_relaxed);
+    }
+  };
 
   auto send_control = [&](const can_frame& f) {
     if (client.send(f, kPollMs) == SendStatus::kSent) error_frames_.fetch_add(1, std::memory_order_relaxed);
   };
   while (!stop_.load(std::memory_order_relaxed)) {
     if (!client.is_open()) {
+      if (clocked) lose_due_frames();
       pollfd p{listen_fd_, POLLIN, 0};
-      if (poll(&p, 1, kPollMs) <= 0) continue;
+      const int wait_ms = clocked ? static_cast<int>(std::clamp<int64_t>(
+                                        (due_ns(taken) - monotonic_ns()) / 1'000'000, 0, kPollMs))
+                                  : kPollMs;
+      if (poll(&p, 1, wait_ms) <= 0) continue;
       const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
       if (fd < 0) continue;
       client.adopt(fd);
@@ -128,7 +155,13 @@ void SimCanBus::run() {
       send_control(make_error_frame(CAN_ERR_RESTARTED));
       bus_off_until_ns = 0;
     }
-    if (period_ns > 0) {
+    if (clocked) {
+      // Only a frame still to be taken waits for its time; one taken but not yet sent goes out at once.
+      if (batch_sent == batch_size && now < due_ns(taken)) {
+        sleep_ns(std::min<int64_t>(due_ns(taken) - now, kPollMs * 1'000'000LL));
+        continue;
+      }
+    } else if (period_ns > 0) {
       if (now < next_emit_ns) {
         sleep_ns(std::min<int64_t>(next_emit_ns - now, kPollMs * 1'000'000LL));
         continue;
@@ -140,14 +173,14 @@ void SimCanBus::run() {
       batch_size = batch_sent = 0;
       const int64_t silent_until = silence_until_ns_.load(std::memory_order_relaxed);
       // At most `refill` source frames per pass, sent or lost, so pacing and fault requests stay live.
-      for (std::size_t taken = 0; taken < refill; ++taken) {
+      for (std::size_t pulled = 0; pulled < refill; ++pulled) {
         can_frame& frame = batch[batch_size];
-        if (!source_->next(frame)) {
-          exhausted_.store(true, std::memory_order_relaxed);
-          break;
-        }
-        // The wheels turn on whether or not the frame makes it: a lost frame just is not sent.
-        if (bus_off_until_ns != 0 || now < silent_until || (options_.drop_probability > 0 && drop(rng))) {
+        if (!take(frame)) break;
+        // The wheels turn on whether or not the frame makes it: a lost frame just is not sent. A clocked
+        // bus catching up judges each frame at its own time.
+        const int64_t frame_ns = clocked ? due_ns(taken - 1) : now;
+        if (bus_off_until_ns != 0 || frame_ns < silent_until ||
+            (options_.drop_probability > 0 && drop(rng))) {
           dropped_.fetch_add(1, std::memory_order_relaxed);
           continue;
         }

@@ -23,6 +23,13 @@ struct SimCanBusOptions {
   double rate_hz = 100.0;       // frames per second; 0 = as fast as the client reads (no loss, backpressure)
   double drop_probability = 0;  // each source frame is lost with this probability...
   uint64_t seed = 1;            // ...drawn from this seed
+  // 0: frames go out from when a client connects, one period apart, and a stalled bus does not catch up.
+  // Otherwise (monotonic ns; needs rate_hz > 0) the bus is clocked like the wheels: source frame k belongs
+  // to epoch_ns + k / rate_hz whether or not anyone listens. Frames due while no client is connected (or
+  // the bus is silent or off) are taken from the source and lost, and a bus thread that falls behind sends
+  // its backlog at once, so the frame sent at time t always carries the wheels' state at step
+  // floor((t - epoch_ns) * rate_hz) or earlier (drivers/sim/sim_robot.hpp keeps its truth on this clock).
+  int64_t epoch_ns = 0;
 };
 
 class SimCanBus {
@@ -45,6 +52,9 @@ class SimCanBus {
   uint64_t error_frames_sent() const { return error_frames_.load(std::memory_order_relaxed); }
   uint64_t connections() const { return connections_.load(std::memory_order_relaxed); }
   bool source_exhausted() const { return exhausted_.load(std::memory_order_relaxed); }
+  // Source frames taken so far (sent, lost or waiting to be sent): on a clocked bus, frame k is source
+  // frame k of its timeline.
+  uint64_t frames_taken() const { return taken_.load(std::memory_order_relaxed); }
   const std::string& socket_path() const { return options_.socket_path; }
 
  private:
@@ -62,6 +72,7 @@ class SimCanBus {
   std::atomic<bool> hang_up_{false};
   std::atomic<uint64_t> sent_{0}, dropped_{0}, error_frames_{0}, connections_{0};
   std::atomic<bool> exhausted_{false};
+  std::atomic<uint64_t> taken_{0};
 };
 
 }  // namespace lineloc::drivers::sim
