@@ -8,6 +8,8 @@ file(GLOB DRIVER_TEST_SOURCES CONFIGURE_DEPENDS unit/drivers/*_test.cpp)
 file(GLOB UNIT_SUPPORT_SOURCES CONFIGURE_DEPENDS unit/support/*.cpp)  # e.g. the one counting operator new
 add_library(driver_test_objects OBJECT ${DRIVER_TEST_SOURCES} ${UNIT_SUPPORT_SOURCES})
 target_link_libraries(driver_test_objects PUBLIC lineloc_drivers_sim lineloc_drivers GTest::gtest)
+# The simulated robot's tests render with the shipped simulated camera (config/cameras/xb3_sim.yaml).
+target_compile_definitions(driver_test_objects PRIVATE LINELOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_executable(driver_tests $<TARGET_OBJECTS:driver_test_objects>)
 target_link_libraries(driver_tests PRIVATE lineloc_drivers_sim lineloc_drivers GTest::gtest GTest::gtest_main)
 gtest_discover_tests(driver_tests TEST_PREFIX "drivers." PROPERTIES LABELS drivers DISCOVERY_TIMEOUT 120)
