@@ -19,6 +19,7 @@ namespace {
 
 using namespace lineloc;
 using namespace lineloc::drivers;
+namespace sim = lineloc::drivers::sim;
 
 struct Rig {
   std::string dir;

@@ -3,7 +3,8 @@
 // from a seeded RNG per byte in either direction (drop, corrupt), replies can be delayed or withheld, and
 // hang_up_for() closes the master (the driver sees a hang-up, like a USB adapter pulled out), removes the
 // path, and after the given time opens a new pty and points the same path (a symlink) at it. Thread context:
-// start/stop/set_faults/hang_up_for/stats from any one controlling thread.
+// start/stop/set_faults/hang_up_for from any one controlling thread; stats() from
+// any thread (it takes the simulator's lock: the rendered camera reads the true angles on the camera thread).
 #pragma once
 
 #include <atomic>
