@@ -24,7 +24,9 @@ Pose2 relative(const Pose2& from, const Pose2& to) {
 
 TEST(SimRobot, OdometryFromTheBusFollowsTheTruthAtTheFramesTimes) {
   testing::TempDir dir;
-  auto robot = SimRobot::start(testing::small_robot(dir));
+  SimRobotOptions o = testing::small_robot(dir);
+  o.stand_time = 1.0;  // room for a slow (sanitized) driver start before the robot moves off
+  auto robot = SimRobot::start(o);
   ASSERT_TRUE(robot) << robot.error().message;
   SimRobot& r = **robot;
 
