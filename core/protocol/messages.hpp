@@ -60,6 +60,16 @@ struct QueueStatus {
   uint64_t full = 0;        // pushes refused because it was full
 };
 
+// The socket server's own counters, filled in by the server like `clients` (a service leaves them zero).
+struct ServerCounters {
+  uint64_t accepted = 0;      // connections accepted, refused ones included
+  uint64_t refused = 0;       // connections closed at once: too many clients
+  uint64_t dropped_slow = 0;  // clients dropped because they stopped reading
+  uint64_t bad_requests = 0;  // request lines answered with ERROR
+  uint64_t published = 0;     // POSE messages handed to the server
+  uint64_t publish_full = 0;  // POSE messages refused: the hand-over queue was full
+};
+
 struct StatusMessage {
   double t = 0;
   double t_mono = 0;
@@ -72,6 +82,7 @@ struct StatusMessage {
   double last_scan_duration_s = 0;
   bool converged = false;
   int clients = 0;
+  ServerCounters server;
   std::vector<std::string> notes;  // e.g. "SCHED_FIFO refused for camera: Operation not permitted"
 };
 

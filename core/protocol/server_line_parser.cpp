@@ -1,0 +1,186 @@
+// parse_server_line: what a client makes of one line from linelocd. Required fields of each class are
+// checked; unknown extra keys are ignored (a newer v1.x server may add fields) and STATUS fields a server
+// leaves out keep their defaults.
+#include <string>
+
+#include "core/protocol/codec.hpp"
+#include "core/protocol/json_fields.hpp"
+
+namespace lineloc::protocol {
+namespace {
+
+using detail::Json;
+
+// Reads an optional field into `out` (unchanged when absent); returns false and sets `error` on a bad type.
+template <typename T, typename Reader>
+bool read_optional(const Json& j, const char* key, std::string_view where, Reader reader, T& out,
+                   Error& error) {
+  auto value = reader(j, key, where);
+  if (!value) {
+    error = value.error();
+    return false;
+  }
+  if (value->has_value()) out = static_cast<T>(**value);
+  return true;
+}
+
+Result<ServerMessage> parse_version(const Json& j) {
+  VersionMessage m;
+  auto release = detail::required_string(j, "release", "VERSION");
+  if (!release) return release.error();
+  auto major = detail::required_count(j, "proto_major", "VERSION");
+  if (!major) return major.error();
+  auto minor = detail::required_count(j, "proto_minor", "VERSION");
+  if (!minor) return minor.error();
+  m.release = *release;
+  m.proto_major = static_cast<int>(*major);
+  m.proto_minor = static_cast<int>(*minor);
+  return ServerMessage{m};
+}
+
+Result<ServerMessage> parse_pose(const Json& j) {
+  PoseMessage m;
+  auto seq = detail::required_count(j, "seq", "POSE");
+  if (!seq) return seq.error();
+  m.seq = *seq;
+  double* numbers[] = {&m.t, &m.t_mono, &m.x, &m.y, &m.theta};
+  const char* keys[] = {"t", "t_mono", "x", "y", "theta"};
+  for (int i = 0; i < 5; ++i) {
+    auto v = detail::required_number(j, keys[i], "POSE");
+    if (!v) return v.error();
+    *numbers[i] = *v;
+  }
+  const auto cov = j.find("cov");
+  if (cov == j.end() || !cov->is_array() || cov->size() != 9)
+    return Error{"POSE: \"cov\" must be an array of 9 numbers"};
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (!(*cov)[i].is_number()) return Error{"POSE: \"cov\"[" + std::to_string(i) + "] must be a number"};
+    m.cov[i] = (*cov)[i].get<double>();
+  }
+  auto source = detail::required_string(j, "source", "POSE");
+  if (!source) return source.error();
+  if (*source == "scan") {
+    m.source = PoseSource::kScan;
+  } else if (*source == "odom") {
+    m.source = PoseSource::kOdom;
+  } else {
+    return Error{"POSE: \"source\" must be \"scan\" or \"odom\", got \"" + *source + "\""};
+  }
+  Error error;
+  if (!read_optional(j, "converged", "POSE", detail::optional_bool, m.converged, error) ||
+      !read_optional(j, "particles", "POSE", detail::optional_count, m.particles, error) ||
+      !read_optional(j, "neff", "POSE", detail::optional_number, m.neff, error)) {
+    return error;
+  }
+  return ServerMessage{m};
+}
+
+Result<DriverStatus> parse_driver(const Json& j) {
+  DriverStatus d;
+  Error e;
+  const bool ok =
+      read_optional(j, "name", "STATUS driver", detail::optional_string, d.name, e) &&
+      read_optional(j, "kind", "STATUS driver", detail::optional_string, d.kind, e) &&
+      read_optional(j, "state", "STATUS driver", detail::optional_string, d.state, e) &&
+      read_optional(j, "rate_hz", "STATUS driver", detail::optional_number, d.rate_hz, e) &&
+      read_optional(j, "frames", "STATUS driver", detail::optional_count, d.frames, e) &&
+      read_optional(j, "errors", "STATUS driver", detail::optional_count, d.errors, e) &&
+      read_optional(j, "retries", "STATUS driver", detail::optional_count, d.retries, e) &&
+      read_optional(j, "drops", "STATUS driver", detail::optional_count, d.drops, e) &&
+      read_optional(j, "reconnects", "STATUS driver", detail::optional_count, d.reconnects, e) &&
+      read_optional(j, "last_data_age_s", "STATUS driver", detail::optional_number, d.last_data_age_s, e) &&
+      read_optional(j, "detail", "STATUS driver", detail::optional_string, d.detail, e);
+  if (!ok) return e;
+  return d;
+}
+
+Result<QueueStatus> parse_queue(const Json& j) {
+  QueueStatus q;
+  Error e;
+  const bool ok = read_optional(j, "name", "STATUS queue", detail::optional_string, q.name, e) &&
+                  read_optional(j, "capacity", "STATUS queue", detail::optional_count, q.capacity, e) &&
+                  read_optional(j, "high_water", "STATUS queue", detail::optional_count, q.high_water, e) &&
+                  read_optional(j, "full", "STATUS queue", detail::optional_count, q.full, e);
+  if (!ok) return e;
+  return q;
+}
+
+Status parse_server_counters(const Json& j, ServerCounters& s) {
+  Error e;
+  const char* w = "STATUS server";
+  const bool ok = read_optional(j, "accepted", w, detail::optional_count, s.accepted, e) &&
+                  read_optional(j, "refused", w, detail::optional_count, s.refused, e) &&
+                  read_optional(j, "dropped_slow", w, detail::optional_count, s.dropped_slow, e) &&
+                  read_optional(j, "bad_requests", w, detail::optional_count, s.bad_requests, e) &&
+                  read_optional(j, "published", w, detail::optional_count, s.published, e) &&
+                  read_optional(j, "publish_full", w, detail::optional_count, s.publish_full, e);
+  if (!ok) return e;
+  return ok_status();
+}
+
+// Each element of the array `key` (absent: none) through `parse`, appended to `out`.
+template <typename T, typename Parse>
+Status parse_list(const Json& j, const char* key, Parse parse, std::vector<T>& out) {
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return ok_status();
+  if (!it->is_array()) return Error{std::string("STATUS: \"") + key + "\" must be an array"};
+  for (const Json& item : *it) {
+    if (!item.is_object()) return Error{std::string("STATUS: each of \"") + key + "\" must be an object"};
+    auto parsed = parse(item);
+    if (!parsed) return parsed.error();
+    out.push_back(std::move(*parsed));
+  }
+  return ok_status();
+}
+
+Result<ServerMessage> parse_status(const Json& j) {
+  StatusMessage m;
+  Error e;
+  const bool ok =
+      read_optional(j, "t", "STATUS", detail::optional_number, m.t, e) &&
+      read_optional(j, "t_mono", "STATUS", detail::optional_number, m.t_mono, e) &&
+      read_optional(j, "profile", "STATUS", detail::optional_string, m.profile, e) &&
+      read_optional(j, "state", "STATUS", detail::optional_string, m.state, e) &&
+      read_optional(j, "scans", "STATUS", detail::optional_count, m.scans, e) &&
+      read_optional(j, "scans_abandoned", "STATUS", detail::optional_count, m.scans_abandoned, e) &&
+      read_optional(j, "last_scan_duration_s", "STATUS", detail::optional_number, m.last_scan_duration_s,
+                    e) &&
+      read_optional(j, "converged", "STATUS", detail::optional_bool, m.converged, e) &&
+      read_optional(j, "clients", "STATUS", detail::optional_count, m.clients, e);
+  if (!ok) return e;
+  if (Status s = parse_list(j, "drivers", parse_driver, m.drivers); !s) return s.error();
+  if (Status s = parse_list(j, "queues", parse_queue, m.queues); !s) return s.error();
+  if (const auto server = j.find("server"); server != j.end() && server->is_object()) {
+    if (Status s = parse_server_counters(*server, m.server); !s) return s.error();
+  }
+  if (const auto notes = j.find("notes"); notes != j.end() && notes->is_array()) {
+    for (const Json& note : *notes) {
+      if (!note.is_string()) return Error{"STATUS: \"notes\" must be strings"};
+      m.notes.push_back(note.get<std::string>());
+    }
+  }
+  return ServerMessage{m};
+}
+
+}  // namespace
+
+Result<ServerMessage> parse_server_line(std::string_view line) {
+  if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  auto parsed = detail::parse_object(line, "server line");
+  if (!parsed) return parsed.error();
+  const Json& j = *parsed;
+  auto cls = detail::required_string(j, "class", "server line");
+  if (!cls) return cls.error();
+  if (*cls == "VERSION") return parse_version(j);
+  if (*cls == "POSE") return parse_pose(j);
+  if (*cls == "STATUS") return parse_status(j);
+  if (*cls == "ERROR") {
+    auto message = detail::required_string(j, "message", "ERROR");
+    if (!message) return message.error();
+    return ServerMessage{ErrorMessage{*message}};
+  }
+  return Error{"server line has an unknown class \"" + *cls + "\" (a newer protocol?)"};
+}
+
+}  // namespace lineloc::protocol

@@ -1,0 +1,53 @@
+// One connected client of the pose server: its socket, the request lines it is sending (LineSplitter) and the
+// bytes waiting for it (a bounded backlog). Writes never block: what the socket does not take now waits in
+// the backlog for EPOLLOUT, and a client whose backlog would pass the bound has stopped reading and is to be
+// dropped. Thread context: the server thread only.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/protocol/line_splitter.hpp"
+#include "daemon/server/unique_fd.hpp"
+
+namespace lineloc::daemon {
+
+class ClientConnection {
+ public:
+  enum class SendResult {
+    kOk,           // written, or queued within the bound
+    kOverBacklog,  // the client is not reading: drop it
+    kFailed,       // the socket failed (the peer went away): close it
+  };
+
+  ClientConnection(UniqueFd fd, uint64_t id, std::size_t max_backlog)
+      : fd_(std::move(fd)), id_(id), max_backlog_(max_backlog) {}
+
+  int fd() const { return fd_.get(); }
+  uint64_t id() const { return id_; }
+
+  // Writes `line` now as far as the socket takes it; the rest joins the backlog.
+  SendResult send(std::string_view line);
+  // Writes more of the backlog (on EPOLLOUT).
+  SendResult flush();
+  std::size_t backlog() const { return out_.size() - out_pos_; }
+
+  protocol::LineSplitter& input() { return input_; }
+
+  bool watching = false;         // streams POSE lines
+  bool input_closed = false;     // the peer shut down its side: close once the backlog is written
+  bool closing = false;          // to be closed after the current event (never closed mid-callback)
+  bool waiting_for_out = false;  // EPOLLOUT is registered for it
+
+ private:
+  UniqueFd fd_;
+  uint64_t id_;
+  std::size_t max_backlog_;
+  protocol::LineSplitter input_;
+  std::string out_;
+  std::size_t out_pos_ = 0;
+};
+
+}  // namespace lineloc::daemon
