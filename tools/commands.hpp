@@ -26,5 +26,7 @@ void register_train_classifier_command(CLI::App& app, CommandContext& ctx);  // 
 void register_classify_command(CLI::App& app, CommandContext& ctx);          // classify (building mask)
 void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
 void register_calibrate_command(CLI::App& app, CommandContext& ctx);         // calibrate (chessboard stereo)
+void register_socket_commands(CLI::App& app,
+                              CommandContext& ctx);  // pose | watch | status | set-pose | global
 
 }  // namespace lineloc::tools

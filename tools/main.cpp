@@ -1,4 +1,4 @@
-// lineloc: the command-line companion of linelocd (offline tools now; socket client later).
+// lineloc: the command-line companion of linelocd (socket client and offline tools).
 #include <iostream>
 
 #include "tools/commands.hpp"
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   lineloc::tools::register_classify_command(app, ctx);
   lineloc::tools::register_eval_classifier_command(app, ctx);
   lineloc::tools::register_calibrate_command(app, ctx);
+  lineloc::tools::register_socket_commands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

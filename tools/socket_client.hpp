@@ -1,0 +1,47 @@
+// The client side of socket protocol v1 for the `lineloc` socket commands: connect to linelocd's socket,
+// check its VERSION, send requests and read server lines. Uses core/protocol only (tools/ never includes
+// daemon/). Blocking, one connection, the calling thread.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/common/result.hpp"
+#include "core/protocol/codec.hpp"
+
+namespace lineloc::tools {
+
+inline constexpr const char* kDefaultSocketPath = "/run/lineloc/lineloc.sock";
+
+// --socket when given, else $LINELOC_SOCKET when set, else the default path.
+std::string resolve_socket_path(const std::string& option);
+
+class SocketClient {
+ public:
+  // Connects and reads the VERSION line (a server of another major version is an error). When nothing
+  // listens, the error names the path and says how to start the daemon.
+  static Result<SocketClient> connect(const std::string& path);
+
+  SocketClient(SocketClient&& other) noexcept;
+  SocketClient& operator=(SocketClient&&) = delete;
+  SocketClient(const SocketClient&) = delete;
+  ~SocketClient();
+
+  const protocol::VersionMessage& version() const { return version_; }
+
+  Status send(const protocol::Request& request);
+  // The next line (without '\n'). timeout_ms < 0 waits for ever. Errors: the daemon closed the connection,
+  // the timeout passed, the socket failed.
+  Result<std::string> read_line(int timeout_ms);
+  // The next line parsed; `raw` receives the line itself.
+  Result<protocol::ServerMessage> read_message(int timeout_ms, std::string* raw = nullptr);
+
+ private:
+  SocketClient(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
+  int fd_ = -1;
+  std::string path_;
+  std::string buffer_;
+  protocol::VersionMessage version_;
+};
+
+}  // namespace lineloc::tools
