@@ -9,7 +9,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "usage: scripts/fuzz.sh [SECONDS]" >&2; exit 2; }
-fuzzers=(biclops_reply_fuzz can_decoder_fuzz)
+fuzzers=(biclops_reply_fuzz can_decoder_fuzz protocol_request_fuzz)
 build="$root/build-fuzz"
 
 bash "$root/scripts/install-deps.sh"

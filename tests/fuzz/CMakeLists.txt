@@ -15,3 +15,6 @@ lineloc_add_fuzzer(biclops_reply_fuzz drivers/biclops/reply_parser.cpp drivers/b
                    drivers/biclops/protocol.cpp)
 lineloc_add_fuzzer(can_decoder_fuzz drivers/can_odometry/can_frame_layout.cpp drivers/can_odometry/can_error_frame.cpp
                    drivers/can_odometry/tick_integrator.cpp core/geometry/arc_odometry.cpp)
+lineloc_add_fuzzer(protocol_request_fuzz core/protocol/request_parser.cpp core/protocol/json_fields.cpp
+                   core/protocol/encode.cpp core/protocol/server_line_parser.cpp)
+target_link_libraries(protocol_request_fuzz PRIVATE nlohmann_json::nlohmann_json)

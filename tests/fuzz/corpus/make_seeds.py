@@ -59,7 +59,20 @@ can = {
     + frame(CAN_EFF_FLAG | 0x18FF0010, bytes(8)) + frame(CAN_EFF_FLAG | 0x18FF0010, bytes([0, 0, 1, 2, 0, 0, 3, 4])),
 }
 
-for name, seeds in (("biclops_reply_fuzz", biclops), ("can_decoder_fuzz", can)):
+# protocol_request_fuzz: byte 0 sets the line limit ((b % 64 + 1) * 16) and the chunk size (b // 64 + 1); the
+# rest is what a client sends.
+LIMIT_4K_CHUNK_1, LIMIT_1K_CHUNK_3, LIMIT_64_CHUNK_2 = 63, 128 + 63, 64 + 3
+protocol = {
+    "every_command": bytes([LIMIT_1K_CHUNK_3]) + b'{"cmd":"watch","enable":true}\n{"cmd":"poll"}\n{"cmd":"status"}\n'
+    b'{"cmd":"set_pose","x":1.5,"y":-2,"theta":0.3,"sigma_xy":0.5,"sigma_theta":0.1}\n{"cmd":"global"}\n',
+    "set_pose_bad": bytes([LIMIT_1K_CHUNK_3]) + b'{"cmd":"set_pose","x":NaN,"y":"2"}\n{"cmd":"set_pose","x":1,"y":2,'
+    b'"sigma_xy":-1}\n{"cmd":"set_pose","x":1e999,"y":0}\n',
+    "overlong_then_poll": bytes([LIMIT_64_CHUNK_2]) + b"x" * 200 + b'\n{"cmd":"poll"}\n',
+    "garbage": bytes([LIMIT_4K_CHUNK_1]) + bytes(range(256)) + b"\n\xff\xfe{\n[1,2]\n\"poll\"\n",
+    "extra_keys_crlf": bytes([LIMIT_1K_CHUNK_3]) + b'{"cmd":"watch","enable":false,"v":[{"a":null}]}\r\n{"cmd":7}\n',
+}
+
+for name, seeds in (("biclops_reply_fuzz", biclops), ("can_decoder_fuzz", can), ("protocol_request_fuzz", protocol)):
     os.makedirs(os.path.join(HERE, name), exist_ok=True)
     for seed, data in seeds.items():
         with open(os.path.join(HERE, name, seed), "wb") as f:
