@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""Acceptance 3 of issue 5, measured against a RUNNING linelocd (or any protocol v1 server that publishes
+POSE lines): 64 watching clients each get VERSION; a 65th gets ERROR and EOF; one watcher stops reading and
+must be dropped; for the 63 others the delay of every POSE (arrival CLOCK_MONOTONIC minus the POSE's t_mono)
+is recorded for --duration seconds (longer, up to --drop-timeout, until the slow one is dropped).
+
+Prints the delay distribution (median, p99, max), per-client gaps in seq, and whether the slow client was
+dropped. Exit 0 when no POSE to a reading client was delayed more than --max-extra-ms (10) beyond the
+median, none was missed, and the slow client was dropped; 1 otherwise; 2 on bad arguments or no server.
+Standard library only.
+
+    python3 tests/integration/socket_limits.py /run/lineloc/lineloc.sock [--duration 20]
+"""
+import argparse
+import json
+import select
+import selectors
+import socket
+import statistics
+import sys
+import time
+
+MAX_CLIENTS = 64
+
+
+def read_line(sock, buffer, timeout):
+    """The next line from a blocking socket (with `buffer`, a bytearray kept per socket); None on EOF."""
+    sock.settimeout(timeout)
+    while b"\n" not in buffer:
+        chunk = sock.recv(65536)
+        if not chunk:
+            return None
+        buffer += chunk
+    line, _, rest = bytes(buffer).partition(b"\n")
+    buffer[:] = rest
+    return json.loads(line)
+
+
+def percentile(sorted_values, q):
+    if not sorted_values:
+        return float("nan")
+    index = min(len(sorted_values) - 1, max(0, round(q * (len(sorted_values) - 1))))
+    return sorted_values[index]
+
+
+def main():
+    parser = argparse.ArgumentParser(description="measure the socket limits of a running linelocd")
+    parser.add_argument("socket", help="the daemon's socket path")
+    parser.add_argument("--duration", type=float, default=20.0, help="seconds of POSE delays to record")
+    parser.add_argument("--drop-timeout", type=float, default=60.0,
+                        help="seconds to wait in all for the slow client to be dropped")
+    parser.add_argument("--max-extra-ms", type=float, default=10.0, help="allowed delay beyond the median")
+    args = parser.parse_args()
+    failures = []
+
+    def connect():
+        s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        s.connect(args.socket)
+        return s
+
+    # 64 watchers, each must open with VERSION.
+    try:
+        clients = [connect() for _ in range(MAX_CLIENTS)]
+    except OSError as e:
+        print(f"socket_limits: cannot connect to {args.socket}: {e}", file=sys.stderr)
+        return 2
+    buffers = [bytearray() for _ in clients]
+    for i, (s, b) in enumerate(zip(clients, buffers)):
+        first = read_line(s, b, 10)
+        if not first or first.get("class") != "VERSION":
+            failures.append(f"client {i}: first line is not VERSION: {first}")
+        s.sendall(b'{"cmd":"watch","enable":true}\n')
+
+    # The 65th: ERROR, then EOF.
+    extra = connect()
+    extra_buffer = bytearray()
+    refused = read_line(extra, extra_buffer, 10)
+    if not refused or refused.get("class") != "ERROR":
+        failures.append(f"65th client: expected ERROR, got {refused}")
+    try:
+        tail = read_line(extra, extra_buffer, 10)
+        if tail is not None:
+            failures.append(f"65th client: expected EOF after the ERROR, got {tail}")
+    except socket.timeout:
+        failures.append("65th client: not closed after its ERROR")
+    extra.close()
+    print(f"65th client: {refused.get('message') if refused else None!r}, then closed")
+
+    # Client 0 stops reading; the others are read until the end.
+    slow = clients[0]
+    readers = clients[1:]
+    selector = selectors.DefaultSelector()
+    for i, s in enumerate(readers, start=1):
+        s.setblocking(False)
+        selector.register(s, selectors.EVENT_READ, i)
+    slow.setblocking(False)
+    delays = []
+    last_seq = {}
+    gaps = {}
+    closed = set()
+    slow_dropped = False
+    start = time.monotonic()
+    while True:
+        now = time.monotonic()
+        if now - start >= args.duration and (slow_dropped or now - start >= args.drop_timeout):
+            break
+        for key, _ in selector.select(timeout=0.1):
+            i = key.data
+            try:
+                chunk = key.fileobj.recv(65536)
+            except BlockingIOError:
+                continue
+            arrival = time.monotonic()
+            if not chunk:
+                closed.add(i)
+                selector.unregister(key.fileobj)
+                continue
+            buffers[i] += chunk
+            while b"\n" in buffers[i]:
+                line, _, rest = bytes(buffers[i]).partition(b"\n")
+                buffers[i][:] = rest
+                message = json.loads(line)
+                if message.get("class") != "POSE":
+                    continue
+                delays.append((arrival - message["t_mono"]) * 1000.0)
+                seq = message["seq"]
+                if i in last_seq and seq != last_seq[i] + 1:
+                    gaps[i] = gaps.get(i, 0) + 1
+                last_seq[i] = seq
+        if not slow_dropped:
+            slow_dropped = _peer_closed(slow)
+    elapsed = time.monotonic() - start
+
+    delays.sort()
+    median = statistics.median(delays) if delays else float("nan")
+    p99 = percentile(delays, 0.99)
+    worst = delays[-1] if delays else float("nan")
+    late = sum(1 for d in delays if d > median + args.max_extra_ms)
+    print(f"{len(delays)} POSE lines to {len(readers)} reading clients over {elapsed:.1f} s")
+    print(f"delay (arrival - t_mono): median {median:.3f} ms, p99 {p99:.3f} ms, max {worst:.3f} ms, "
+          f"{late} beyond median + {args.max_extra_ms:g} ms")
+    print(f"slow client dropped: {'yes' if slow_dropped else 'no'}")
+    if not delays:
+        failures.append("no POSE arrived")
+    if late:
+        failures.append(f"{late} POSE lines delayed more than {args.max_extra_ms:g} ms beyond the median")
+    if gaps:
+        failures.append(f"seq gaps at reading clients: {gaps}")
+    if closed:
+        failures.append(f"reading clients closed by the server: {sorted(closed)}")
+    if not slow_dropped:
+        failures.append("the client that stopped reading was not dropped")
+    for s in clients:
+        s.close()
+    for f in failures:
+        print("FAIL:", f)
+    print("socket_limits:", "ok" if not failures else "FAILED")
+    return 1 if failures else 0
+
+
+def _peer_closed(sock):
+    """True when the server has closed `sock`, seen WITHOUT reading it (reading would make it a reader):
+    poll reports POLLHUP/POLLRDHUP for a UNIX socket whose peer is gone even while data is still queued."""
+    poller = select.poll()
+    poller.register(sock, select.POLLRDHUP | select.POLLHUP)
+    return any(events & (select.POLLRDHUP | select.POLLHUP) for _, events in poller.poll(0))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
