@@ -182,7 +182,7 @@ void register_socket_commands(CLI::App& app, CommandContext& ctx) {
   CLI::App* set_pose =
       add(app, args, "set-pose",
           "Restart localization around a known position: X Y in metres (map frame), THETA in "
-          "degrees (absent: orientation unknown). Negative values after --, e.g. set-pose -- -3 4.");
+          "degrees (absent: orientation unknown).");
   set_pose->add_option("position", args->position, "X Y [THETA]")->required()->expected(2, 3);
   set_pose->add_option("--sigma-xy", args->sigma_xy, "position uncertainty, metres (default 1)");
   set_pose->add_option("--sigma-theta", args->sigma_deg, "orientation uncertainty, degrees (default 10)");

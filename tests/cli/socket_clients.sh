@@ -94,7 +94,7 @@ for part in "linelocd sim: degraded" "pantilt" "down" "no reply" "4 scans (1 aba
 done
 [ "$("$LINELOC" watch -n 3 --json "${S[@]}" | grep -c '"source": "odom"')" -eq 3 ] || fail "watch -n 3 --json"
 [ "$("$LINELOC" watch -n 2 "${S[@]}" | grep -c 'odom')" -eq 2 ] || fail "watch -n 2"
-"$LINELOC" set-pose -- -4.5 7 180 --sigma-xy 0.5 --sigma-theta 20 "${S[@]}" >/dev/null || fail "set-pose accepted"
+"$LINELOC" set-pose -4.5 7 180 --sigma-xy 0.5 --sigma-theta 20 "${S[@]}" >/dev/null || fail "set-pose accepted"
 python3 - "$TMP/requests.log" <<'PY' || fail "set_pose request on the wire"
 import json, math, sys
 reqs = [json.loads(l) for l in open(sys.argv[1])]
