@@ -19,6 +19,9 @@ std::string prefix(std::string_view where, const char* key) {
 // nothing the byte offset does not.
 std::string parse_error_reason(const std::string& what) {
   std::string reason = what;
+  if (reason.rfind("[json.exception.", 0) == 0) {
+    if (const auto end = reason.find("] "); end != std::string::npos) reason = reason.substr(end + 2);
+  }
   if (const auto column = reason.find("column "); column != std::string::npos) {
     if (const auto colon = reason.find(": ", column); colon != std::string::npos)
       reason = reason.substr(colon + 2);
@@ -43,7 +46,8 @@ Result<Json> parse_object(std::string_view line, std::string_view what) {
     return Error{std::string(what) + " is not JSON (at byte " + std::to_string(e.byte) +
                  "): " + parse_error_reason(e.what())};
   } catch (const Json::exception& e) {  // e.g. a number too large for a double
-    return Error{std::string(what) + " is not valid JSON: " + parse_error_reason(e.what())};
+    return Error{std::string(what) + " is not valid JSON: " + parse_error_reason(e.what()) +
+                 " (numbers must fit a double)"};
   }
   if (!json.is_object()) return Error{std::string(what) + " must be a JSON object, got " + describe(json)};
   return json;

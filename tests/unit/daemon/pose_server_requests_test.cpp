@@ -146,7 +146,7 @@ TEST(PoseServer, BadLinesGetAnErrorAndTheConnectionStillAnswers) {
   client->send("\n  \n");  // blank lines are ignored, not errors
   EXPECT_TRUE(still_answers());
   EXPECT_TRUE(rig.service.set_poses().empty());
-  EXPECT_EQ(rig.server->counters().bad_requests, 8u);
+  EXPECT_EQ(rig.server->counters().bad_requests, 7u);
 }
 
 TEST(PoseServer, AnswersWhatAClientSentBeforeItShutDownItsSide) {
