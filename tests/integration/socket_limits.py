@@ -49,6 +49,8 @@ def main():
     parser.add_argument("--duration", type=float, default=20.0, help="seconds of POSE delays to record")
     parser.add_argument("--drop-timeout", type=float, default=60.0,
                         help="seconds to wait in all for the slow client to be dropped")
+    parser.add_argument("--warm-up", type=float, default=1.0,
+                        help="seconds at the start whose POSE delays are not counted (still checked for gaps)")
     parser.add_argument("--max-extra-ms", type=float, default=10.0, help="allowed delay beyond the median")
     args = parser.parse_args()
     failures = []
@@ -99,6 +101,8 @@ def main():
     gaps = {}
     closed = set()
     slow_dropped = False
+    before_drop, after_drop = [], []  # delays while the slow client was connected, and after it was dropped
+    drop_time = None
     start = time.monotonic()
     while True:
         now = time.monotonic()
@@ -122,13 +126,18 @@ def main():
                 message = json.loads(line)
                 if message.get("class") != "POSE":
                     continue
-                delays.append((arrival - message["t_mono"]) * 1000.0)
                 seq = message["seq"]
                 if i in last_seq and seq != last_seq[i] + 1:
                     gaps[i] = gaps.get(i, 0) + 1
                 last_seq[i] = seq
+                if message["t_mono"] < start + args.warm_up:
+                    continue  # published while this script was still setting up: its delay is ours
+                delays.append((arrival - message["t_mono"]) * 1000.0)
+                (after_drop if slow_dropped else before_drop).append(delays[-1])
         if not slow_dropped:
             slow_dropped = _peer_closed(slow)
+            if slow_dropped:
+                drop_time = time.monotonic() - start
     elapsed = time.monotonic() - start
 
     delays.sort()
@@ -139,7 +148,12 @@ def main():
     print(f"{len(delays)} POSE lines to {len(readers)} reading clients over {elapsed:.1f} s")
     print(f"delay (arrival - t_mono): median {median:.3f} ms, p99 {p99:.3f} ms, max {worst:.3f} ms, "
           f"{late} beyond median + {args.max_extra_ms:g} ms")
-    print(f"slow client dropped: {'yes' if slow_dropped else 'no'}")
+    print(f"slow client dropped: " + (f"yes, after {drop_time:.1f} s" if slow_dropped else "no"))
+    for name, values in (("while the slow client was connected", before_drop), ("after it was dropped", after_drop)):
+        values.sort()
+        if values:
+            print(f"  {name}: {len(values)} POSE lines, median {statistics.median(values):.3f} ms, "
+                  f"p99 {percentile(values, 0.99):.3f} ms, max {values[-1]:.3f} ms")
     if not delays:
         failures.append("no POSE arrived")
     if late:
