@@ -38,6 +38,7 @@ class ClientConnection {
 
   bool watching = false;         // streams POSE lines
   bool input_closed = false;     // the peer shut down its side: close once the backlog is written
+                                 // (a watcher keeps streaming until the peer closes)
   bool closing = false;          // to be closed after the current event (never closed mid-callback)
   bool waiting_for_out = false;  // EPOLLOUT is registered for it
 

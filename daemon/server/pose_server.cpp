@@ -190,7 +190,10 @@ void PoseServer::handle_client(uint64_t id, uint32_t events) {
   }
   if ((events & EPOLLOUT) && client.flush() == ClientConnection::SendResult::kFailed) client.closing = true;
   if ((events & (EPOLLIN | EPOLLRDHUP)) && !client.input_closed && !client.closing) read_requests(client);
-  if (!client.closing && client.input_closed && client.backlog() == 0) client.closing = true;
+  // A client that shut down its side is done once its replies are out, unless it is watching: `printf
+  // '{"cmd":"watch"}\n' | socat - UNIX:...` must keep streaming.
+  if (!client.closing && client.input_closed && client.backlog() == 0 && !client.watching)
+    client.closing = true;
   if (client.closing) {
     close_client(id);
     return;

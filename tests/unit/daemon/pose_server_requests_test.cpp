@@ -161,6 +161,20 @@ TEST(PoseServer, AnswersWhatAClientSentBeforeItShutDownItsSide) {
   EXPECT_TRUE(eventually([&rig] { return rig.server->clients() == 0; }));
 }
 
+TEST(PoseServer, AWatcherThatShutDownItsSideKeepsStreaming) {
+  RunningServer rig;
+  ASSERT_TRUE(rig.server) << rig.error;
+  auto client = rig.connect();
+  client->send("{\"cmd\":\"watch\"}\n{\"cmd\":\"status\"}\n");
+  ::shutdown(client->fd(), SHUT_WR);
+  auto status = client->read_message();
+  ASSERT_TRUE(status && std::holds_alternative<StatusMessage>(*status));
+  ASSERT_TRUE(rig.server->publish(pose_with_seq(1)));
+  auto pose = client->read_message();
+  ASSERT_TRUE(pose && std::holds_alternative<PoseMessage>(*pose));
+  EXPECT_EQ(rig.server->clients(), 1);
+}
+
 TEST(PoseServer, CallsOnTickWhileRunning) {
   std::atomic<int> ticks{0};
   ServerOptions options;
