@@ -17,9 +17,11 @@ namespace {
 class FakeSocketActivation {
  public:
   explicit FakeSocketActivation(int fd) {
-    saved_ = ::fcntl(3, F_DUPFD_CLOEXEC, 10);  // -1 when fd 3 was not open
-    ::dup2(fd, 3);
-    ::close(fd);
+    if (fd != 3) {                               // fd 3 is `fd` itself when it was free
+      saved_ = ::fcntl(3, F_DUPFD_CLOEXEC, 10);  // -1 when fd 3 was not open
+      ::dup2(fd, 3);
+      ::close(fd);
+    }
     ::setenv("LISTEN_PID", std::to_string(::getpid()).c_str(), 1);
     ::setenv("LISTEN_FDS", "1", 1);
   }
