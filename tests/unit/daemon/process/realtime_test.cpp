@@ -134,6 +134,9 @@ TEST(ApplyThreadOptions, AGrantedPriorityMakesTheThreadFifo) {
 }
 
 TEST(LockAllMemory, ARefusalIsANoteWithTheLimit) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers replace mlockall with a no-op that succeeds";
+#endif
   SoftLimit memlock(RLIMIT_MEMLOCK, 0);
   ASSERT_TRUE(memlock.ok());
   std::optional<std::string> note;
