@@ -15,7 +15,9 @@ Result<std::unique_ptr<DaemonDevices>> DaemonDevices::create(const DaemonConfig&
     auto sim = SimWorld::start(config);
     if (!sim.ok()) return Error{"sim: " + sim.error().message};
     d->sim_ = std::move(*sim);
-    d->camera_ = d->sim_->make_camera();
+    auto camera = d->sim_->make_camera();
+    if (!camera.ok()) return Error{"sim: " + camera.error().message};
+    d->camera_ = std::move(*camera);
     // The real drivers talk to the simulated devices exactly as to hardware: a tty path and a CAN interface.
     if (config.pantilt.port == "sim") d->pantilt_options_.link.port = d->sim_->pantilt_path();
     if (config.odometry.interface == "sim")

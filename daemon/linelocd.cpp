@@ -11,7 +11,9 @@
 #include "core/scan/image_scan_builder.hpp"
 #include "core/stereo/stereo_options_yaml.hpp"
 #include "daemon/devices.hpp"
+#include "daemon/process/realtime.hpp"
 #include "daemon/record/session_recorder.hpp"
+#include "daemon/sim_world.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
@@ -82,52 +84,119 @@ Result<std::unique_ptr<Linelocd>> Linelocd::create(const DaemonConfig& config) {
   return d;
 }
 
+std::vector<ThreadId> Linelocd::threads() const {
+  if (config_.profile == "replay") return {ThreadId::kPose, ThreadId::kLocalization, ThreadId::kReplay};
+  return {ThreadId::kPose,   ThreadId::kLocalization, ThreadId::kOdometry,
+          ThreadId::kCamera, ThreadId::kPanTilt,      ThreadId::kAcquisition};
+}
+
 Status Linelocd::start(std::function<bool(const protocol::PoseMessage&)> publish,
-                       std::function<void(ThreadId)> beat) {
+                       std::function<void(ThreadId)> beat, RealtimeReport* realtime,
+                       std::optional<std::filesystem::path> record) {
   if (started_.exchange(true)) return Error{"linelocd: already started"};
   publish_ = std::move(publish);
   beat_ = std::move(beat);
+  realtime_ = realtime;
   if (config_.profile != "replay") {
     auto devices = DaemonDevices::create(config_);
     if (!devices.ok()) return devices.error();
     devices_ = std::move(*devices);
     if (!start_pose_) start_pose_ = devices_->profile_start();
+    if (SimWorld* sim = devices_->sim()) {
+      // The simulated world is the truth; the localizer gets the map as drawn, errors and all.
+      map_ = std::make_unique<LineMap>(sim->localizer_map());
+      auto localizer =
+          Localizer::create(*map_, config_.localization.options, config_.localization.seed, *executor_);
+      if (!localizer.ok()) return Error{"sim: " + localizer.error().message};
+      localizer_ = std::move(*localizer);
+    }
   }
   if (!start_pose_) start_pose_ = config_.localization.initial_pose;
-  if (recorder_ && devices_ == nullptr)
-    return Error{
-        "--record: the replay profile plays a session; record with "
-        "the hardware or sim profile"};
+  if (record) {
+    if (!devices_) return Error{"--record: the replay profile plays a session; record with hardware or sim"};
+    auto recorder =
+        SessionRecorder::open(*record, config_.localization.map, config_.camera.description, start_pose_);
+    if (!recorder.ok()) return recorder.error();
+    recorder_ = std::move(*recorder);
+  }
   localizer_->reset(start_pose_);
-  spawn(ThreadId::kPose, &Linelocd::pose_thread);
-  spawn(ThreadId::kLocalization, &Linelocd::localization_thread);
-  if (config_.profile == "replay") {
-    spawn(ThreadId::kReplay, &Linelocd::replay_thread);
-  } else {
-    spawn(ThreadId::kOdometry, &Linelocd::odometry_thread);
-    spawn(ThreadId::kCamera, &Linelocd::camera_thread);
-    spawn(ThreadId::kPanTilt, &Linelocd::pantilt_thread);
-    spawn(ThreadId::kAcquisition, &Linelocd::acquisition_thread);
+  for (ThreadId id : threads()) {
+    switch (id) {
+      case ThreadId::kPose:
+        spawn(id, &Linelocd::pose_thread);
+        break;
+      case ThreadId::kLocalization:
+        spawn(id, &Linelocd::localization_thread);
+        break;
+      case ThreadId::kReplay:
+        spawn(id, &Linelocd::replay_thread);
+        break;
+      case ThreadId::kOdometry:
+        spawn(id, &Linelocd::odometry_thread);
+        break;
+      case ThreadId::kCamera:
+        spawn(id, &Linelocd::camera_thread);
+        break;
+      case ThreadId::kPanTilt:
+        spawn(id, &Linelocd::pantilt_thread);
+        break;
+      case ThreadId::kAcquisition:
+        spawn(id, &Linelocd::acquisition_thread);
+        break;
+      case ThreadId::kCount:
+        break;
+    }
   }
   return ok_status();
 }
 
-void Linelocd::spawn(ThreadId id, void (Linelocd::*body)()) {
-  threads_.emplace_back([this, body] { (this->*body)(); });
-  (void)id;
+const RealtimeOptions& Linelocd::realtime_options(ThreadId id) const {
+  const RealtimeConfig& r = config_.realtime;
+  switch (id) {
+    case ThreadId::kOdometry:
+      return r.odometry;
+    case ThreadId::kPanTilt:
+      return r.pantilt;
+    case ThreadId::kCamera:
+      return r.camera;
+    case ThreadId::kAcquisition:
+      return r.acquisition;
+    case ThreadId::kLocalization:
+      return r.localization;
+    case ThreadId::kPose:
+      return r.pose;
+    default:
+      return r.localization;
+  }
 }
 
-void Linelocd::stop() {
+void Linelocd::spawn(ThreadId id, void (Linelocd::*body)()) {
+  running_threads_.fetch_add(1);
+  threads_.emplace_back([this, id, body] {
+    const auto notes = apply_thread_options(thread_name(id), realtime_options(id));
+    if (realtime_) realtime_->add(notes);
+    (this->*body)();
+    running_threads_.fetch_sub(1, std::memory_order_acq_rel);
+  });
+}
+
+void Linelocd::stop() { (void)stop_within(1e9); }
+
+bool Linelocd::stop_within(double seconds) {
   request_stop();
   if (devices_) devices_->pantilt().cancel();  // a move in progress gives up soon
+  const int64_t deadline = drivers::monotonic_ns() + static_cast<int64_t>(seconds * 1e9);
+  while (running_threads_.load(std::memory_order_acquire) > 0 && drivers::monotonic_ns() < deadline) {
+    drivers::sleep_for_s(0.005);
+  }
+  if (running_threads_.load(std::memory_order_acquire) > 0) return false;
   for (auto& t : threads_) {
     if (t.joinable()) t.join();
   }
   threads_.clear();
   if (devices_) devices_->stop_sim();
+  return true;
 }
-
-void Linelocd::set_recorder(std::unique_ptr<SessionRecorder> recorder) { recorder_ = std::move(recorder); }
 
 Status Linelocd::finish_recording() { return recorder_ ? recorder_->finish() : ok_status(); }
 

@@ -13,9 +13,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -47,6 +49,7 @@ namespace lineloc::daemon {
 
 class DaemonDevices;    // the devices of the profile (real or simulated), daemon/devices.hpp
 class SessionRecorder;  // daemon/record/session_recorder.hpp
+class RealtimeReport;   // daemon/process/realtime.hpp
 
 enum class ThreadId { kOdometry, kPanTilt, kCamera, kAcquisition, kLocalization, kPose, kReplay, kCount };
 const char* thread_name(ThreadId id);
@@ -72,12 +75,21 @@ class Linelocd final : public PoseService {
   static Result<std::unique_ptr<Linelocd>> create(const DaemonConfig& config);
   ~Linelocd() override;
 
-  // Starts the devices and the threads. `publish` receives every POSE (from the pose thread only).
-  // `beat` is called by each thread at least every 250 ms (the watchdog's heartbeats).
-  Status start(std::function<bool(const protocol::PoseMessage&)> publish, std::function<void(ThreadId)> beat);
-  // Any thread: ask every thread to finish. stop() (main thread) joins them and saves the last pose.
+  // The threads this profile runs (their heartbeats are registered before start()).
+  std::vector<ThreadId> threads() const;
+  // Starts the devices and the threads. `publish` receives every POSE (from the pose thread only); `beat` is
+  // called by each thread at least every 250 ms (the watchdog's heartbeats); each thread applies its
+  // realtime options at its start and adds what the kernel refused to `realtime`; `record` (linelocd
+  // --record) writes the run as a session into that new folder.
+  Status start(std::function<bool(const protocol::PoseMessage&)> publish, std::function<void(ThreadId)> beat,
+               RealtimeReport* realtime = nullptr,
+               std::optional<std::filesystem::path> record = std::nullopt);
+  // Any thread: ask every thread to finish. stop() (main thread) joins them.
   void request_stop() { stop_.store(true, std::memory_order_release); }
   void stop();
+  // Like stop(), but gives up waiting after `seconds` (a scan correction cannot be interrupted): false when
+  // a thread was still running, which the caller then leaves to process exit.
+  bool stop_within(double seconds);
   // True once the run is over by itself (sim: stop_after_scans reached; replay: the session ended).
   bool finished() const { return finished_.load(std::memory_order_acquire); }
 
@@ -91,8 +103,6 @@ class Linelocd final : public PoseService {
   const DaemonCounters& counters() const { return counters_; }
   // One line of driver states for sd_notify STATUS=.
   std::string status_line() const;
-  // Main thread, before start(): record the run as a session (linelocd --record DIR).
-  void set_recorder(std::unique_ptr<SessionRecorder> recorder);
   // Main thread, after stop(): completes the recording; ok when there is none.
   Status finish_recording();
   // The start the localizer was given (warm start, config, sim); for the recording's session.yaml.
@@ -114,6 +124,7 @@ class Linelocd final : public PoseService {
   void pose_thread();
   void replay_thread();
   void spawn(ThreadId id, void (Linelocd::*body)());
+  const RealtimeOptions& realtime_options(ThreadId id) const;
   void beat(ThreadId id) const {
     if (beat_) beat_(id);
   }
@@ -143,6 +154,8 @@ class Linelocd final : public PoseService {
   SeqLock<MotionState> motion_;
   std::function<bool(const protocol::PoseMessage&)> publish_;
   std::function<void(ThreadId)> beat_;
+  RealtimeReport* realtime_ = nullptr;
+  std::atomic<int> running_threads_{0};
   std::vector<std::thread> threads_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> finished_{false};

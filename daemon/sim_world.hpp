@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/common/result.hpp"
+#include "core/map/line_map.hpp"
 #include "core/session/session.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "drivers/xb3/camera_source.hpp"
@@ -26,11 +27,14 @@ class SimWorld {
   static Result<std::unique_ptr<SimWorld>> start(const DaemonConfig& config);
   ~SimWorld();
 
-  std::unique_ptr<drivers::CameraSource> make_camera();
+  Result<std::unique_ptr<drivers::CameraSource>> make_camera();
   std::string pantilt_path() const;
   std::string can_socket_path() const;
+  const std::filesystem::path& ground_truth_path() const { return ground_truth_; }
   std::optional<InitialPose> rough_start() const { return rough_start_; }
   drivers::sim::SimRobot& robot() { return *robot_; }
+  // The map the localizer gets: the world's map drawn with errors (sim.map_errors) or the map itself.
+  const LineMap& localizer_map() const;
   // Writes the route's ground truth (TUM) and stops the devices; idempotent.
   void stop();
 

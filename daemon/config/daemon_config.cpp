@@ -166,10 +166,11 @@ Status read_state(const YamlSection& sec, StateConfig& s) {
   return ok_status();
 }
 
-Status read_thread_rt(const YamlSection& sec, ThreadRealtime& t) {
+Status read_thread_rt(const YamlSection& sec, RealtimeOptions& t) {
   LINELOC_TRY(sec.expect({"priority", "cpus"}));
-  LINELOC_TRY(sec.read("priority", t.priority, 0, 99));
-  LINELOC_TRY(sec.read("cpus", t.cpus, 0, 1023));
+  LINELOC_TRY(sec.read("priority", t.priority, 0, kMaxFifoPriority));
+  LINELOC_TRY(sec.read("cpus", t.cpus, 0, kMaxCpuIndex));
+  if (Status s = validate_realtime_options(t, sec.source() + ": realtime.threads"); !s.ok()) return s;
   return ok_status();
 }
 

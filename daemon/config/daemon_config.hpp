@@ -16,6 +16,7 @@
 #include "core/common/result.hpp"
 #include "core/mcl/localizer_options.hpp"
 #include "core/session/session.hpp"
+#include "daemon/process/realtime_options.hpp"
 #include "drivers/biclops/biclops_driver.hpp"
 #include "drivers/can_odometry/can_odometry_config.hpp"
 
@@ -23,14 +24,9 @@ namespace lineloc::daemon {
 
 inline constexpr int kExitConfig = 78;  // EX_CONFIG: systemd's RestartPreventExitStatus=78 stops restarts
 
-struct ThreadRealtime {
-  int priority = 0;       // 0 = SCHED_OTHER; 1..99 = SCHED_FIFO priority
-  std::vector<int> cpus;  // empty = any CPU
-};
-
 struct RealtimeConfig {
   bool mlockall = false;
-  ThreadRealtime camera, pantilt, odometry, acquisition, localization, pose, server;
+  RealtimeOptions camera, pantilt, odometry, acquisition, localization, pose, server;
 };
 
 struct CameraSection {
