@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+include(GNUInstallDirs)  # the installed data folder
 
 option(LINELOC_WERROR "Treat warnings as errors" OFF)
 set(LINELOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
@@ -80,6 +81,10 @@ target_link_libraries(lineloc_tools PUBLIC lineloc_drivers_sim lineloc_drivers l
                       Threads::Threads)
 target_compile_definitions(lineloc_tools PUBLIC LINELOC_VERSION="${PROJECT_VERSION}"
                            LINELOC_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config")
+# The installed data folder, for binaries run away from this source tree (tools/default_paths.hpp). On this one
+# file only, so that a change of CMAKE_INSTALL_PREFIX recompiles one file.
+set_property(SOURCE tools/default_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             LINELOC_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/lineloc")
 add_executable(lineloc tools/main.cpp)
 target_link_libraries(lineloc PRIVATE lineloc_tools)
 
@@ -95,6 +100,8 @@ if(DAEMON_SOURCES)
                         spdlog::spdlog PkgConfig::SYSTEMD Threads::Threads)
   target_compile_definitions(lineloc_daemon PUBLIC LINELOC_DAEMON_VERSION="${PROJECT_VERSION}"
                              LINELOC_DAEMON_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config")
+  # Where relative config paths resolve once installed (after the config file's folder).
+  target_compile_definitions(lineloc_daemon PRIVATE LINELOC_DAEMON_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/lineloc")
   if(EXISTS ${PROJECT_SOURCE_DIR}/daemon/main.cpp)
     add_executable(linelocd daemon/main.cpp)
     target_link_libraries(linelocd PRIVATE lineloc_daemon)

@@ -1,14 +1,26 @@
 #include "tools/default_paths.hpp"
 
 #include <cstdlib>
+#include <system_error>
 
 namespace lineloc::tools {
 
+std::filesystem::path resolve_data_dir(const DataDirs& dirs) {
+  if (dirs.override_dir) return *dirs.override_dir;
+  std::error_code ec;  // an unreadable source folder counts as absent
+  if (std::filesystem::is_directory(dirs.source_dir, ec)) return dirs.source_dir;
+  return dirs.installed_dir;
+}
+
+DataDirs default_data_dirs() {
+  DataDirs dirs{std::nullopt, LINELOC_SOURCE_CONFIG, LINELOC_INSTALLED_DATA};
+  if (const char* dir = std::getenv("LINELOC_DATA_DIR"); dir != nullptr && *dir != '\0')
+    dirs.override_dir = dir;
+  return dirs;
+}
+
 std::filesystem::path default_data_path(const std::filesystem::path& relative) {
-  if (const char* dir = std::getenv("LINELOC_DATA_DIR")) return std::filesystem::path(dir) / relative;
-  const std::filesystem::path source = std::filesystem::path(LINELOC_SOURCE_CONFIG) / relative;
-  if (std::filesystem::exists(source)) return source;
-  return std::filesystem::path("/usr/share/lineloc") / relative;
+  return resolve_data_dir(default_data_dirs()) / relative;
 }
 
 std::filesystem::path default_map_path() { return default_data_path("maps/campus.yaml"); }

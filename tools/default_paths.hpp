@@ -1,10 +1,25 @@
-// Where the shipped data lives: next to the binary's source tree in a build, under /usr/share/lineloc once
-// installed. LINELOC_DATA_DIR overrides both.
+// Where the shipped data (config/ of the source tree: maps, cameras, classifier models, profiles) lives:
+// LINELOC_DATA_DIR when set; else the source tree's config/ when it exists (a build run from its checkout);
+// else the installed copy, <datadir>/lineloc (/usr/share/lineloc in the .deb).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 
 namespace lineloc::tools {
+
+// The folders the shipped data may come from, in order of precedence.
+struct DataDirs {
+  std::optional<std::filesystem::path> override_dir;  // LINELOC_DATA_DIR, when set and not empty
+  std::filesystem::path source_dir;                   // the source tree's config/, compiled in
+  std::filesystem::path installed_dir;                // CMAKE_INSTALL_FULL_DATADIR/lineloc, compiled in
+};
+
+// The override when given, else source_dir when it is a folder, else installed_dir.
+std::filesystem::path resolve_data_dir(const DataDirs& dirs);
+
+// This process's folders: the environment and the compile-time paths.
+DataDirs default_data_dirs();
 
 // A file of the shipped data by its path under config/ (e.g. "cameras/xb3_sim.yaml").
 std::filesystem::path default_data_path(const std::filesystem::path& relative);
