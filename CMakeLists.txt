@@ -8,7 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
-include(GNUInstallDirs)  # the installed data folder
+include(GNUInstallDirs)  # the installed layout (cmake/install_rules.cmake) and the installed data folder
 
 option(LINELOC_WERROR "Treat warnings as errors" OFF)
 set(LINELOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
@@ -101,12 +101,16 @@ if(DAEMON_SOURCES)
   target_compile_definitions(lineloc_daemon PUBLIC LINELOC_DAEMON_VERSION="${PROJECT_VERSION}"
                              LINELOC_DAEMON_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config")
   # Where relative config paths resolve once installed (after the config file's folder).
-  target_compile_definitions(lineloc_daemon PRIVATE LINELOC_DAEMON_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/lineloc")
+  target_compile_definitions(lineloc_daemon PRIVATE
+                             LINELOC_DAEMON_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/lineloc")
   if(EXISTS ${PROJECT_SOURCE_DIR}/daemon/main.cpp)
     add_executable(linelocd daemon/main.cpp)
     target_link_libraries(linelocd PRIVATE lineloc_daemon)
   endif()
 endif()
+
+# Install rules and the .deb (`cpack` in the build folder; scripts/package.sh builds and checks it).
+include(cmake/install_rules.cmake)
 
 include(CTest)
 if(BUILD_TESTING)
