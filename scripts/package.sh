@@ -14,13 +14,14 @@ fail() {
   exit 1
 }
 
+bash "$root/scripts/install-deps.sh"
 # The package installs into /usr, and the binaries must be compiled for that prefix (the installed data
 # folder is compiled in): the cache keeps it, so later builds of this tree keep it too.
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_INSTALL_PREFIX=/usr "${launcher[@]}" >/dev/null
 targets=(lineloc)
-ninja -C "$build" -t targets all | grep -q '^linelocd:' && targets+=(linelocd)
+ninja -C "$build" -t targets all | grep '^linelocd:' >/dev/null && targets+=(linelocd)
 nice -n 19 ninja -C "$build" -j"$(nproc)" "${targets[@]}"
 (cd "$build" && cpack -G DEB >/dev/null) || fail "cpack failed (see $build/_CPack_Packages)"
 version="$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")"
@@ -59,6 +60,11 @@ grep -Eq 'LINELOC_INSTALLED_DATA=[\\"]+/usr/share/lineloc[\\"]' "$build/compile_
   fail "$build was not configured for /usr/share/lineloc (LINELOC_INSTALLED_DATA)"
 
 
+# The packaged lineloc runs its main job on the packaged data alone (LINELOC_DATA_DIR points it there).
+LINELOC_DATA_DIR="$scratch/usr/share/lineloc" "$scratch/usr/bin/lineloc" demo --scans 2 --out "$scratch/demo" \
+  >"$scratch/demo.log" 2>&1 || fail "lineloc demo on the packaged data: $(cat "$scratch/demo.log")"
+grep 'ATE RMSE' "$scratch/demo.log" | head -1
+
 echo "== control"
 cat "$scratch/DEBIAN/control"
 depends="$(sed -n 's/^Depends: //p' "$scratch/DEBIAN/control")"
@@ -72,7 +78,11 @@ done
 if [ -f "$root/config/hardware.yaml" ]; then
   grep -qx /etc/lineloc/linelocd.yaml "$scratch/DEBIAN/conffiles" || fail "/etc/lineloc/linelocd.yaml is no conffile"
 fi
-echo "conffiles: $(tr '\n' ' ' <"$scratch/DEBIAN/conffiles" 2>/dev/null || echo none)"
+if [ -f "$scratch/DEBIAN/conffiles" ]; then
+  echo "conffiles: $(tr '\n' ' ' <"$scratch/DEBIAN/conffiles")"
+else
+  echo "conffiles: none (no config/hardware.yaml yet)"
+fi
 
 echo "== sysusers and tmpfiles in the scratch root"
 # Debian's base users and groups (dialout, video) as a real system has them; passwd and group only, no
