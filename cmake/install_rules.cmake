@@ -15,7 +15,7 @@ function(lineloc_systemd_dir out pc_variable fallback)
       set(dir "/usr/${fallback}")
     endif()
   endif()
-  set(${out} "${dir}" CACHE PATH "Install folder for ${pc_variable}")
+  set(${out} "${dir}" PARENT_SCOPE)  # not cached: it follows CMAKE_INSTALL_PREFIX when that changes
 endfunction()
 lineloc_systemd_dir(LINELOC_SYSTEMD_UNIT_DIR systemdsystemunitdir lib/systemd/system)
 lineloc_systemd_dir(LINELOC_SYSUSERS_DIR sysusersdir lib/sysusers.d)
