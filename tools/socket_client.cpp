@@ -120,7 +120,10 @@ Result<std::string> SocketClient::read_line(int timeout_ms) {
     const ssize_t n = ::read(fd_, chunk, sizeof chunk);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) return Error{"cannot read from linelocd at " + path_ + ": " + std::strerror(errno)};
-    if (n == 0) return Error{"linelocd at " + path_ + " closed the connection"};
+    if (n == 0) {
+      closed_ = true;
+      return Error{"linelocd at " + path_ + " closed the connection"};
+    }
     buffer_.append(chunk, static_cast<std::size_t>(n));
   }
 }

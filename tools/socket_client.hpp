@@ -28,6 +28,8 @@ class SocketClient {
   ~SocketClient();
 
   const protocol::VersionMessage& version() const { return version_; }
+  // True once the daemon has closed the connection (a read returned end of file).
+  bool closed() const { return closed_; }
 
   Status send(const protocol::Request& request);
   // The next line (without '\n'). timeout_ms < 0 waits for ever. Errors: the daemon closed the connection,
@@ -41,6 +43,7 @@ class SocketClient {
   int fd_ = -1;
   std::string path_;
   std::string buffer_;
+  bool closed_ = false;
   protocol::VersionMessage version_;
 };
 

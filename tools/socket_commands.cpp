@@ -3,6 +3,8 @@
 // /run/lineloc/lineloc.sock), prints human-readable lines by default and the raw protocol lines with --json.
 // Exit 0 ok, 1 the daemon is not there or refused, 2 bad arguments.
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -28,6 +30,7 @@ struct SocketArgs {
   std::vector<double> position;     // set-pose: X Y [THETA]
   std::optional<double> sigma_xy;   // metres
   std::optional<double> sigma_deg;  // degrees
+  std::string tum;                  // watch: also write the scan poses here (TUM)
 };
 
 int fail(const char* command, int code, const std::string& message) {
@@ -65,13 +68,29 @@ int run_watch(const SocketArgs& a) {
   if (!client) return fail("watch", kRuntimeFailure, client.error().message);
   if (Status s = client->send(protocol::WatchRequest{true}); !s)
     return fail("watch", kRuntimeFailure, s.error().message);
+  std::ofstream tum;
+  if (!a.tum.empty()) {
+    tum.open(a.tum, std::ios::trunc);
+    if (!tum) return fail("watch", kBadInput, "--tum " + a.tum + ": cannot write it");
+    tum << "# linelocd scan poses: t x y z qx qy qz qw (map frame)\n";
+  }
   long printed = 0;
   while (a.count == 0 || printed < a.count) {
     std::string raw;
     auto m = client->read_message(-1, &raw);
+    if (!m && client->closed() && a.count == 0) {
+      std::cerr << "lineloc watch: linelocd closed the connection (it stopped)\n";
+      return kOk;  // watching until the daemon ends is a normal way to finish
+    }
     if (!m) return fail("watch", kRuntimeFailure, m.error().message);
     if (const auto* pose = std::get_if<protocol::PoseMessage>(&*m)) {
       std::cout << (a.json ? raw : format_pose(*pose)) << std::endl;  // flushed: watch is read live
+      if (tum.is_open() && pose->source == protocol::PoseSource::kScan) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%.6f %.4f %.4f 0 0 0 %.9f %.9f\n", pose->t, pose->x, pose->y,
+                      std::sin(pose->theta / 2), std::cos(pose->theta / 2));
+        tum << line << std::flush;
+      }
       ++printed;
     } else if (const auto* e = std::get_if<protocol::ErrorMessage>(&*m)) {
       std::cerr << "lineloc watch: linelocd: " << e->message << "\n";
@@ -175,7 +194,9 @@ void register_socket_commands(CLI::App& app, CommandContext& ctx) {
   add(app, args, "pose", "Print linelocd's latest pose (x, y in metres; theta and sigmas in degrees, cm).")
       ->callback([args, &ctx] { ctx.exit_code = run_pose(*args); });
   CLI::App* watch = add(app, args, "watch", "Print linelocd's poses as they are published.");
-  watch->add_option("-n,--count", args->count, "stop after COUNT poses (0: until interrupted)");
+  watch->add_option("-n,--count", args->count,
+                    "stop after COUNT poses (0: until interrupted or the daemon stops)");
+  watch->add_option("--tum", args->tum, "also write each scan's pose to this TUM file (for lineloc eval)");
   watch->callback([args, &ctx] { ctx.exit_code = run_watch(*args); });
   add(app, args, "status", "Print linelocd's state: drivers, queues, scans, socket counters.")
       ->callback([args, &ctx] { ctx.exit_code = run_status(*args); });

@@ -13,8 +13,8 @@ namespace lineloc::daemon {
 
 namespace fs = std::filesystem;
 
-#ifndef LINELOC_INSTALLED_DATA_DIR
-#define LINELOC_INSTALLED_DATA_DIR "/usr/share/lineloc"
+#ifndef LINELOC_DAEMON_INSTALLED_DATA
+#define LINELOC_DAEMON_INSTALLED_DATA "/usr/share/lineloc"
 #endif
 
 fs::path daemon_data_dir() {
@@ -23,7 +23,7 @@ fs::path daemon_data_dir() {
   if (std::error_code ec; fs::is_directory(LINELOC_DAEMON_SOURCE_CONFIG, ec))
     return LINELOC_DAEMON_SOURCE_CONFIG;
 #endif
-  return LINELOC_INSTALLED_DATA_DIR;
+  return LINELOC_DAEMON_INSTALLED_DATA;
 }
 
 namespace {
