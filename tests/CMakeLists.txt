@@ -28,6 +28,9 @@ endif()
 # One unit-test binary: every tests/unit/**/*_test.cpp.
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
 list(REMOVE_ITEM UNIT_TEST_SOURCES ${DRIVER_TEST_SOURCES})  # they come from driver_test_objects
+if(DAEMON_TEST_SOURCES)
+  list(REMOVE_ITEM UNIT_TEST_SOURCES ${DAEMON_TEST_SOURCES})  # daemon_tests has them
+endif()
 add_executable(unit_tests ${UNIT_TEST_SOURCES} $<TARGET_OBJECTS:driver_test_objects>)
 target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"

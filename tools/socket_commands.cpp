@@ -31,6 +31,7 @@ struct SocketArgs {
   std::optional<double> sigma_xy;   // metres
   std::optional<double> sigma_deg;  // degrees
   std::string tum;                  // watch: also write the scan poses here (TUM)
+  double max_rate = 0;              // watch: print odometry poses at most this often (0: every one)
 };
 
 int fail(const char* command, int code, const std::string& message) {
@@ -75,6 +76,7 @@ int run_watch(const SocketArgs& a) {
     tum << "# linelocd scan poses: t x y z qx qy qz qw (map frame)\n";
   }
   long printed = 0;
+  double last_printed = -1e300;
   while (a.count == 0 || printed < a.count) {
     std::string raw;
     auto m = client->read_message(-1, &raw);
@@ -84,6 +86,11 @@ int run_watch(const SocketArgs& a) {
     }
     if (!m) return fail("watch", kRuntimeFailure, m.error().message);
     if (const auto* pose = std::get_if<protocol::PoseMessage>(&*m)) {
+      // Odometry poses come at CAN rate; a person reading along wants a few a second (scan poses always).
+      const bool thinned = a.max_rate > 0 && pose->source == protocol::PoseSource::kOdom &&
+                           pose->t_mono - last_printed < 1.0 / a.max_rate;
+      if (thinned) continue;
+      last_printed = pose->t_mono;
       std::cout << (a.json ? raw : format_pose(*pose)) << std::endl;  // flushed: watch is read live
       if (tum.is_open() && pose->source == protocol::PoseSource::kScan) {
         char line[256];
@@ -197,6 +204,8 @@ void register_socket_commands(CLI::App& app, CommandContext& ctx) {
   watch->add_option("-n,--count", args->count,
                     "stop after COUNT poses (0: until interrupted or the daemon stops)");
   watch->add_option("--tum", args->tum, "also write each scan's pose to this TUM file (for lineloc eval)");
+  watch->add_option("--max-rate", args->max_rate, "print odometry poses at most HZ times a second (0: all)")
+      ->check(CLI::NonNegativeNumber);
   watch->callback([args, &ctx] { ctx.exit_code = run_watch(*args); });
   add(app, args, "status", "Print linelocd's state: drivers, queues, scans, socket counters.")
       ->callback([args, &ctx] { ctx.exit_code = run_status(*args); });
