@@ -33,7 +33,7 @@ LINELOC_SOCKET="$TMP/env.sock" expect 1 "at $TMP/env.sock" pose
 [ "$("$LINELOC" pose --socket "$TMP/none.sock" 2>&1 | wc -l)" -eq 1 ] || fail "no-daemon message is not one line"
 
 # Bad arguments: exit 2 before connecting.
-expect 2 "X Y [THETA]" set-pose --socket "$TMP/none.sock"
+expect 2 "position is required" set-pose --socket "$TMP/none.sock"
 expect 2 "" set-pose 1 --socket "$TMP/none.sock"
 expect 2 "" set-pose 1 2 3 4 --socket "$TMP/none.sock"
 expect 2 "" set-pose one 2 --socket "$TMP/none.sock"
