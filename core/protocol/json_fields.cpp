@@ -30,6 +30,31 @@ std::string parse_error_reason(const std::string& what) {
   return reason;
 }
 
+// A SAX handler that only records the first error (where and why) instead of throwing it.
+struct FirstError : nlohmann::json_sax<Json> {
+  std::size_t position = 0;
+  std::string reason = "malformed";
+  bool overflow = false;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t at, const std::string&, const nlohmann::detail::exception& e) override {
+    position = at;
+    reason = parse_error_reason(e.what());
+    overflow = e.id == 406;
+    return false;
+  }
+};
+
 const Json* field(const Json& object, const char* key) {
   const auto it = object.find(key);
   if (it == object.end() || it->is_null()) return nullptr;
@@ -39,15 +64,15 @@ const Json* field(const Json& object, const char* key) {
 }  // namespace
 
 Result<Json> parse_object(std::string_view line, std::string_view what) {
-  Json json;
-  try {
-    json = Json::parse(line.begin(), line.end());
-  } catch (const Json::parse_error& e) {
-    return Error{std::string(what) + " is not JSON (at byte " + std::to_string(e.byte) +
-                 "): " + parse_error_reason(e.what())};
-  } catch (const Json::exception& e) {  // e.g. a number too large for a double
-    return Error{std::string(what) + " is not valid JSON: " + parse_error_reason(e.what()) +
-                 " (numbers must fit a double)"};
+  // No exceptions on the common paths: a flood of garbage lines must stay cheap for the server thread.
+  Json json = Json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded()) {
+    FirstError sax;
+    Json::sax_parse(line.begin(), line.end(), &sax);
+    if (sax.overflow)
+      return Error{std::string(what) + " is not valid JSON: " + sax.reason + " (numbers must fit a double)"};
+    return Error{std::string(what) + " is not JSON (at byte " + std::to_string(sax.position) +
+                 "): " + sax.reason};
   }
   if (!json.is_object()) return Error{std::string(what) + " must be a JSON object, got " + describe(json)};
   return json;
