@@ -165,9 +165,12 @@ int run_set_pose(const SocketArgs& a) {
   }
   const int rc = send_and_confirm("set-pose", a, r);
   if (rc == kOk && !a.json) {
-    std::cout << "set-pose: accepted: x " << r.x << " m, y " << r.y << " m, "
-              << (r.theta ? "theta " + std::to_string(a.position[2]) + " deg" : std::string("theta unknown"))
-              << ", sigma_xy " << r.sigma_xy << " m\n";
+    std::printf("set-pose: accepted: x %.3f m, y %.3f m, sigma %.3f m, ", r.x, r.y, r.sigma_xy);
+    if (r.theta) {
+      std::printf("theta %.1f deg, sigma %.1f deg\n", a.position[2], r.sigma_theta / kRad);
+    } else {
+      std::printf("theta unknown\n");
+    }
   }
   return rc;
 }

@@ -61,6 +61,12 @@ status = {"class": "STATUS", "t": 1.7e9, "t_mono": 5.0, "profile": "sim", "state
           "clients": 1, "notes": []}
 def send(c, m): c.sendall((json.dumps(m) + "\n").encode())
 def serve(c):
+    try:
+        serve_requests(c)
+    except OSError:  # a client that got what it wanted and left
+        pass
+    c.close()
+def serve_requests(c):
     send(c, {"class": "VERSION", "release": "fake", "proto_major": 1, "proto_minor": 0})
     for line in c.makefile("rb"):
         r = json.loads(line)
@@ -70,7 +76,6 @@ def serve(c):
         elif r["cmd"] == "watch":
             for i in range(3): send(c, dict(pose, seq=10 + i, source="odom"))
         elif r["cmd"] == "set_pose" and r["x"] > 1000: send(c, {"class": "ERROR", "message": "outside the map"})
-    c.close()
 s = socket.socket(socket.AF_UNIX); s.bind(path); s.listen(8)
 open(path + ".ready", "w").close()
 while True:
