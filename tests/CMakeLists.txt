@@ -28,6 +28,7 @@ endif()
 # One unit-test binary: every tests/unit/**/*_test.cpp.
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
 list(REMOVE_ITEM UNIT_TEST_SOURCES ${DRIVER_TEST_SOURCES})  # they come from driver_test_objects
+list(FILTER UNIT_TEST_SOURCES EXCLUDE REGEX "/unit/daemon/")  # daemon_tests has them (they need lineloc_daemon)
 add_executable(unit_tests ${UNIT_TEST_SOURCES} $<TARGET_OBJECTS:driver_test_objects>)
 target_link_libraries(unit_tests PRIVATE lineloc_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LINELOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
