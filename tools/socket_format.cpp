@@ -43,11 +43,11 @@ std::string format_status(const protocol::StatusMessage& s) {
                     s.converged ? "converged" : "not converged", static_cast<unsigned long long>(s.scans),
                     static_cast<unsigned long long>(s.scans_abandoned), s.last_scan_duration_s, s.clients);
   if (!s.drivers.empty()) {
-    out += printf_string("  %-10s %-8s %-9s %8s %9s %7s %7s %6s %6s %10s  %s\n", "driver", "kind", "state",
+    out += printf_string("  %-10s %-10s %-9s %8s %9s %7s %7s %6s %6s %10s  %s\n", "driver", "kind", "state",
                          "rate Hz", "frames", "errors", "retries", "drops", "reconn", "last data", "detail");
     for (const protocol::DriverStatus& d : s.drivers) {
       out += printf_string(
-          "  %-10s %-8s %-9s %8.1f %9llu %7llu %7llu %6llu %6llu %10s  %s\n", d.name.c_str(), d.kind.c_str(),
+          "  %-10s %-10s %-9s %8.1f %9llu %7llu %7llu %6llu %6llu %10s  %s\n", d.name.c_str(), d.kind.c_str(),
           d.state.c_str(), d.rate_hz, static_cast<unsigned long long>(d.frames),
           static_cast<unsigned long long>(d.errors), static_cast<unsigned long long>(d.retries),
           static_cast<unsigned long long>(d.drops), static_cast<unsigned long long>(d.reconnects),

@@ -2,7 +2,8 @@
 """Acceptance 3 of issue 5, measured against a RUNNING linelocd (or any protocol v1 server that publishes
 POSE lines): 64 watching clients each get VERSION; a 65th gets ERROR and EOF; one watcher stops reading and
 must be dropped; for the 63 others the delay of every POSE (arrival CLOCK_MONOTONIC minus the POSE's t_mono)
-is recorded for --duration seconds (longer, up to --drop-timeout, until the slow one is dropped).
+is recorded for --duration seconds (odom POSEs: a scan POSE carries the time of the scan's data, so its
+delay is the localization's; the fan-out spread between clients is printed for every POSE) (longer, up to --drop-timeout, until the slow one is dropped).
 
 Prints the delay distribution (median, p99, max), per-client gaps in seq, and whether the slow client was
 dropped. Exit 0 when no POSE to a reading client was delayed more than --max-extra-ms (10) beyond the
@@ -103,6 +104,9 @@ def main():
     slow_dropped = False
     before_drop, after_drop = [], []  # delays while the slow client was connected, and after it was dropped
     drop_time = None
+    first_arrival = {}  # seq -> the earliest arrival at any reading client
+    spreads = []  # arrival minus that earliest arrival: how much later one client got a line than another
+    scan_delays = []
     start = time.monotonic()
     while True:
         now = time.monotonic()
@@ -132,6 +136,13 @@ def main():
                 last_seq[i] = seq
                 if message["t_mono"] < start + args.warm_up:
                     continue  # published while this script was still setting up: its delay is ours
+                first_arrival.setdefault(seq, arrival)
+                spreads.append((arrival - first_arrival[seq]) * 1000.0)
+                if message.get("source") == "scan":
+                    # A scan pose carries the time of the scan's data, seconds before the scan is localized:
+                    # its arrival - t_mono is the localization's latency, not the socket's.
+                    scan_delays.append((arrival - message["t_mono"]) * 1000.0)
+                    continue
                 delays.append((arrival - message["t_mono"]) * 1000.0)
                 (after_drop if slow_dropped else before_drop).append(delays[-1])
         if not slow_dropped:
@@ -145,8 +156,17 @@ def main():
     p99 = percentile(delays, 0.99)
     worst = delays[-1] if delays else float("nan")
     late = sum(1 for d in delays if d > median + args.max_extra_ms)
-    print(f"{len(delays)} POSE lines to {len(readers)} reading clients over {elapsed:.1f} s")
-    print(f"delay (arrival - t_mono): median {median:.3f} ms, p99 {p99:.3f} ms, max {worst:.3f} ms, "
+    print(f"{len(delays)} odom POSE lines and {len(scan_delays)} scan POSE lines to {len(readers)} reading "
+          f"clients over {elapsed:.1f} s")
+    spreads.sort()
+    if spreads:
+        print(f"fan-out spread (arrival minus the first client's arrival of the same seq): median "
+              f"{statistics.median(spreads):.3f} ms, p99 {percentile(spreads, 0.99):.3f} ms, max {spreads[-1]:.3f} ms")
+    if scan_delays:
+        scan_delays.sort()
+        print(f"scan POSE arrival - t_mono (the localization's latency, not judged): median "
+              f"{statistics.median(scan_delays):.1f} ms, max {scan_delays[-1]:.1f} ms")
+    print(f"odom POSE delay (arrival - t_mono): median {median:.3f} ms, p99 {p99:.3f} ms, max {worst:.3f} ms, "
           f"{late} beyond median + {args.max_extra_ms:g} ms")
     print(f"slow client dropped: " + (f"yes, after {drop_time:.1f} s" if slow_dropped else "no"))
     for name, values in (("while the slow client was connected", before_drop), ("after it was dropped", after_drop)):
@@ -155,7 +175,7 @@ def main():
             print(f"  {name}: {len(values)} POSE lines, median {statistics.median(values):.3f} ms, "
                   f"p99 {percentile(values, 0.99):.3f} ms, max {values[-1]:.3f} ms")
     if not delays:
-        failures.append("no POSE arrived")
+        failures.append("no odom POSE arrived")
     if late:
         failures.append(f"{late} POSE lines delayed more than {args.max_extra_ms:g} ms beyond the median")
     if gaps:
