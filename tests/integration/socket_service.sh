@@ -38,7 +38,7 @@ start_daemon() {
 }
 start_daemon
 # Wait for the first scan pose (the localizer has a fix) before measuring.
-"$lineloc" watch --socket "$sock" --json | grep -m1 '"source":"scan"' >/dev/null
+{ "$lineloc" watch --socket "$sock" --json || true; } | grep -m1 '"source":"scan"' >/dev/null  # watch ends by SIGPIPE
 
 echo "== 64 watchers, the 65th refused, a slow client dropped"
 python3 "$src/tests/integration/socket_limits.py" "$sock" --duration 12
@@ -101,7 +101,7 @@ python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print('saved pose',
 
 echo "== SIGKILL, then a warm start from the saved pose"
 start_daemon
-"$lineloc" watch --socket "$sock" --json | grep -m1 '"source":"scan"' >/dev/null
+{ "$lineloc" watch --socket "$sock" --json || true; } | grep -m1 '"source":"scan"' >/dev/null  # watch ends by SIGPIPE
 sleep 1.5  # at least one state write (period 0.5 s) after that fix
 kill -KILL "$pid"
 wait "$pid" 2>/dev/null || true
