@@ -14,6 +14,7 @@
 #include "daemon/process/realtime.hpp"
 #include "daemon/record/session_recorder.hpp"
 #include "daemon/sim_world.hpp"
+#include "drivers/sim/sim_robot.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
@@ -196,6 +197,16 @@ bool Linelocd::stop_within(double seconds) {
   threads_.clear();
   if (devices_) devices_->stop_sim();
   return true;
+}
+
+bool Linelocd::finished() const {
+  if (finished_.load(std::memory_order_acquire)) return true;
+  if (config_.sim && devices_ && devices_->sim() && config_.sim->stop_after_scans > 0) {
+    // The robot stopped at the end of its route: give the last sweep and correction time to finish.
+    const int64_t grace_ns = static_cast<int64_t>((config_.sim->stand_time + 30.0) * 1e9);
+    return devices_->sim()->robot().finished(drivers::monotonic_ns() - grace_ns);
+  }
+  return false;
 }
 
 Status Linelocd::finish_recording() { return recorder_ ? recorder_->finish() : ok_status(); }

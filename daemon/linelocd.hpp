@@ -91,7 +91,8 @@ class Linelocd final : public PoseService {
   // a thread was still running, which the caller then leaves to process exit.
   bool stop_within(double seconds);
   // True once the run is over by itself (sim: stop_after_scans reached; replay: the session ended).
-  bool finished() const { return finished_.load(std::memory_order_acquire); }
+  // (sim: also when the route itself is over, so a run whose sweeps were abandoned still ends.)
+  bool finished() const;
 
   // PoseService (server thread).
   std::optional<protocol::PoseMessage> latest_pose() const override;

@@ -52,6 +52,10 @@ foreach(script ${INTEGRATION_TEST_SCRIPTS})
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(integration.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
+if(TEST integration.sim_route)
+  # Real time: the route's stand times must hold a six-view sweep with renders, so nothing runs beside it.
+  set_tests_properties(integration.sim_route PROPERTIES RUN_SERIAL TRUE)
+endif()
 
 # Acceptance runs (many simulated sessions): label "replay"; slow, run by the README's test command too.
 file(GLOB ACCEPT_SCRIPTS CONFIGURE_DEPENDS replay/*.sh)
