@@ -25,6 +25,7 @@ void register_stereo_eval_command(CLI::App& app, CommandContext& ctx);       // 
 void register_train_classifier_command(CLI::App& app, CommandContext& ctx);  // train-classifier
 void register_classify_command(CLI::App& app, CommandContext& ctx);          // classify (building mask)
 void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
+void register_export_views_command(CLI::App& app, CommandContext& ctx);      // export-views (training views)
 void register_calibrate_command(CLI::App& app, CommandContext& ctx);         // calibrate (chessboard stereo)
 
 }  // namespace lineloc::tools

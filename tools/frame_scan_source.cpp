@@ -88,7 +88,12 @@ int FrameScanSource::views_of(int scan) const {
   return has_frames(scan) ? static_cast<int>(by_scan_[scan].size()) : 0;
 }
 
-Result<OmniScan> FrameScanSource::build(int scan, double t, ScanStageTimes* times) {
+const std::vector<FrameEntry>& FrameScanSource::frames_of(int scan) const {
+  static const std::vector<FrameEntry> none;
+  return has_frames(scan) ? by_scan_[scan] : none;
+}
+
+Result<std::vector<RawView>> FrameScanSource::read_views(int scan) {
   if (!has_frames(scan)) return Error{"scan " + std::to_string(scan) + " has no frames in frames.txt"};
   const auto& entries = by_scan_[scan];
   if (buffers_.size() < entries.size()) buffers_.resize(entries.size());
@@ -110,10 +115,28 @@ Result<OmniScan> FrameScanSource::build(int scan, double t, ScanStageTimes* time
     v.pan = f.pan_deg * M_PI / 180.0;
     v.tilt = f.tilt_deg * M_PI / 180.0;
   }
+  return views;
+}
+
+Result<OmniScan> FrameScanSource::build(int scan, double t, ScanStageTimes* times) {
+  auto views = read_views(scan);
+  if (!views.ok()) return views.error();
   static const OpenCvExecutor per_view(1);  // one view per task: six views keep two cores busy
-  auto built = builder_->build(views, t, per_view, monotonic_seconds, times);
+  auto built = builder_->build(*views, t, per_view, monotonic_seconds, times);
   if (!built.ok()) return Error{"scan " + std::to_string(scan) + ": " + built.error().message};
   return built;
+}
+
+Result<std::vector<cv::Mat>> FrameScanSource::rectified_left_views(int scan) {
+  auto views = read_views(scan);
+  if (!views.ok()) return views.error();
+  std::vector<cv::Mat> out(views->size());
+  for (size_t i = 0; i < views->size(); ++i) {
+    if (Status s = builder_->rectified_left_view((*views)[i], out[i]); !s.ok()) {
+      return Error{by_scan_[scan][i].image.string() + ": " + s.error().message};
+    }
+  }
+  return out;
 }
 
 void ImagePathFlags::add_to(CLI::App& cmd) {

@@ -33,9 +33,16 @@ class FrameScanSource {
   int views_of(int scan) const;
   // Reads the frames of `scan` and builds its OmniScan; `times` gets the stage breakdown.
   Result<OmniScan> build(int scan, double t, ScanStageTimes* times = nullptr);
+  // The frames.txt entries of `scan`, in view order (empty when it has none).
+  const std::vector<FrameEntry>& frames_of(int scan) const;
+  // The rectified left view of each frame of `scan` (view order, as frames_of): what the classifier sees.
+  Result<std::vector<cv::Mat>> rectified_left_views(int scan);
+  const ImageScanBuilder& builder() const { return *builder_; }
 
  private:
   FrameScanSource() = default;
+  // Reads the frames of `scan` into buffers_ and describes them as views (pan, tilt in radians).
+  Result<std::vector<RawView>> read_views(int scan);
   std::vector<std::vector<FrameEntry>> by_scan_;
   CameraDescription camera_;
   std::unique_ptr<ImageScanBuilder> builder_;

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   lineloc::tools::register_train_classifier_command(app, ctx);
   lineloc::tools::register_classify_command(app, ctx);
   lineloc::tools::register_eval_classifier_command(app, ctx);
+  lineloc::tools::register_export_views_command(app, ctx);
   lineloc::tools::register_calibrate_command(app, ctx);
   try {
     app.parse(argc, argv);

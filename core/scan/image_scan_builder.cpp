@@ -65,10 +65,8 @@ Result<std::unique_ptr<ImageScanBuilder>> ImageScanBuilder::create(
   return b;
 }
 
-Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, DisparityMatcher& matcher,
-                                    const StageClock& clock) const {
+Status ImageScanBuilder::decode_view(const RawView& view, Workspace& ws, bool right) const {
   const Impl& im = *impl_;
-  double t0 = clock();
   if (view.layout.width != im.camera.image_size.width || view.layout.height != im.camera.image_size.height) {
     return Error{"frame is " + std::to_string(view.layout.width) + "x" + std::to_string(view.layout.height) +
                  " but the calibration is for " + std::to_string(im.camera.image_size.width) + "x" +
@@ -80,9 +78,23 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, Disparit
   if (Status s = debayer_sensor(ws.planes, im.sensors.left, im.camera.bayer, res, ws.left_bgr, ws.scratch);
       !s.ok())
     return s;
-  if (Status s = debayer_sensor(ws.planes, im.sensors.right, im.camera.bayer, res, ws.right_bgr, ws.scratch);
-      !s.ok())
-    return s;
+  if (!right) return ok_status();
+  return debayer_sensor(ws.planes, im.sensors.right, im.camera.bayer, res, ws.right_bgr, ws.scratch);
+}
+
+Status ImageScanBuilder::rectified_left_view(const RawView& view, cv::Mat& out) const {
+  Workspace ws;
+  if (Status s = decode_view(view, ws, false); !s.ok()) return s;
+  return impl_->rectifier.rectify_left(ws.left_bgr, out);
+}
+
+const StereoRectifier& ImageScanBuilder::rectifier() const { return impl_->rectifier; }
+
+Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, DisparityMatcher& matcher,
+                                    const StageClock& clock) const {
+  const Impl& im = *impl_;
+  double t0 = clock();
+  if (Status s = decode_view(view, ws, true); !s.ok()) return s;
   double t1 = clock();
   ws.times.decode += t1 - t0;
 

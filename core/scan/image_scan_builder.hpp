@@ -19,6 +19,7 @@
 #include "core/scan/omni_scan.hpp"
 #include "core/stereo/disparity_matcher.hpp"
 #include "core/stereo/stereo_options.hpp"
+#include "core/stereo/stereo_rectifier.hpp"
 
 namespace lineloc {
 
@@ -65,11 +66,20 @@ class ImageScanBuilder {
   Result<OmniScan> build(std::span<const RawView> views, double t, const Executor& executor,
                          const StageClock& clock, ScanStageTimes* times = nullptr);
 
+  // The rectified left view of one raw frame (BGR, the rectified size): the image the classifier sees in
+  // build(), through the same decode, debayer and rectification. For exporting training views.
+  Status rectified_left_view(const RawView& view, cv::Mat& out) const;
+  // The rectification build() uses (rectify_left_labels carries label images into the view above).
+  const StereoRectifier& rectifier() const;
+
   ~ImageScanBuilder();
 
  private:
   struct Workspace;
   ImageScanBuilder();
+  // Checks the frame against the calibration, deinterleaves it and debayers the pair's left sensor (and
+  // the right one when `right`) at the resolution the rectifier expects.
+  Status decode_view(const RawView& view, Workspace& ws, bool right) const;
   Status build_view(const RawView& view, Workspace& ws, DisparityMatcher& matcher,
                     const StageClock& clock) const;
 

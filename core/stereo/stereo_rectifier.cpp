@@ -56,6 +56,8 @@ Result<StereoRectifier> StereoRectifier::create(const CameraDescription& camera,
   }
   StereoRectifier r;
   r.input_size_ = input;
+  r.full_size_ = full;
+  r.scale_ = scale;
   const cv::Mat K1(scaled(camera.K1, scale)), K2(scaled(camera.K2, scale));
   cv::Mat R1, R2, P1, P2, Q;
   try {
@@ -97,6 +99,35 @@ Status StereoRectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::M
   if (left.type() != right.type()) return Error{"stereo rectifier: left and right images differ in type"};
   cv::remap(left, left_out, map1_left_, map2_left_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
   cv::remap(right, right_out, map1_right_, map2_right_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  return ok_status();
+}
+
+Status StereoRectifier::rectify_left(const cv::Mat& left, cv::Mat& left_out) const {
+  if (left.size() != input_size_) {
+    return Error{"stereo rectifier: the image is " + size_text(left.size()) +
+                 ", the rectification maps are for " + size_text(input_size_)};
+  }
+  cv::remap(left, left_out, map1_left_, map2_left_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  return ok_status();
+}
+
+Status StereoRectifier::rectify_left_labels(const cv::Mat& labels, uint8_t outside,
+                                            cv::Mat& labels_out) const {
+  if (labels.size() != full_size_ || labels.type() != CV_8UC1) {
+    return Error{"stereo rectifier: the label image is " + size_text(labels.size()) + " with " +
+                 std::to_string(labels.channels()) + " channel(s), expected 8-bit single-channel " +
+                 size_text(full_size_) + " (the calibrated image size)"};
+  }
+  // The fixed-point maps in exact input-pixel coordinates (1/32 px), then moved to full-resolution pixels:
+  // input pixel x covers full pixels around (x + 0.5) / scale - 0.5 (the centre convention of scaled()).
+  cv::Mat map_x, map_y;
+  cv::convertMaps(map1_left_, map2_left_, map_x, map_y, CV_32FC1);
+  if (scale_ != 1.0) {
+    const double k = 1.0 / scale_, offset = 0.5 / scale_ - 0.5;
+    map_x.convertTo(map_x, CV_32F, k, offset);
+    map_y.convertTo(map_y, CV_32F, k, offset);
+  }
+  cv::remap(labels, labels_out, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(outside));
   return ok_status();
 }
 

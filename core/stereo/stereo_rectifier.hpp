@@ -3,6 +3,7 @@
 // the intrinsics are scaled to the smaller pixels before cv::stereoRectify.
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
 
 #include "core/camera/camera_description.hpp"
@@ -33,6 +34,14 @@ class StereoRectifier {
   // Rectifies one pair into caller-owned images (allocated only when their size or type differ). The
   // inputs must have input_size() and the same type; anything else is an error naming both sizes.
   Status rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_out, cv::Mat& right_out) const;
+  // The left half of rectify(), bit-identical to its left output: for tools that need only what the
+  // classifier sees (training views).
+  Status rectify_left(const cv::Mat& left, cv::Mat& left_out) const;
+  // Carries a per-pixel label image of camera 1 at the calibrated image_size (full resolution, CV_8UC1)
+  // into the rectified left view: one nearest-neighbour lookup through the same maps (composed with the
+  // downscale when scale is 0.5), so a label lands where its pixel's colour lands in rectify_left().
+  // Rectified pixels whose source lies outside the image get `outside`.
+  Status rectify_left_labels(const cv::Mat& labels, uint8_t outside, cv::Mat& labels_out) const;
 
   const RectifiedGeometry& geometry() const { return geometry_; }
   cv::Size input_size() const { return input_size_; }
@@ -46,6 +55,8 @@ class StereoRectifier {
   StereoRectifier() = default;
 
   cv::Size input_size_;
+  cv::Size full_size_;  // camera.image_size
+  double scale_ = 1.0;
   RectifiedGeometry geometry_;
   cv::Matx33d R2_;
   cv::Matx34d P1_, P2_;

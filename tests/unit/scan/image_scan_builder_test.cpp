@@ -143,6 +143,36 @@ TEST(ImageScanBuilder, WrongFramesFailTheScanNamingTheView) {
   }
 }
 
+// What the classifier sees: the rectified left view. The rig's cameras are ideal, so it is the rendered
+// left texture up to debayering (and the rectification's sub-pixel resampling at alpha 0).
+TEST(ImageScanBuilder, RectifiedLeftViewIsTheLeftTexture) {
+  auto builder = ImageScanBuilder::create(small_rig(), full_resolution(), nullptr);
+  ASSERT_TRUE(builder.ok());
+  const std::vector<uint8_t> raw = plane_frame();
+  RawFrameLayout layout{ColourCoding::kRgb8, 320, 240, default_sensor_map(ColourCoding::kRgb8)};
+  cv::Mat view;
+  ASSERT_TRUE((*builder)->rectified_left_view({raw, layout, 0, 0}, view).ok());
+  ASSERT_EQ(view.size(), (*builder)->rectifier().geometry().size);
+  ASSERT_EQ(view.type(), CV_8UC3);
+  // The left sensor's bytes (byte 2) undone: the same frame with the left texture replaced by flat grey
+  // must give a flat view, and the textured one must not.
+  cv::Scalar mean, sd;
+  cv::meanStdDev(view(cv::Rect(20, 20, 280, 200)), mean, sd);
+  EXPECT_GT(sd[0], 20);
+  std::vector<uint8_t> flat = raw;
+  for (size_t i = 2; i < flat.size(); i += 3) flat[i] = 128;
+  cv::Mat flat_view;
+  ASSERT_TRUE((*builder)->rectified_left_view({flat, layout, 0, 0}, flat_view).ok());
+  cv::meanStdDev(flat_view(cv::Rect(20, 20, 280, 200)), mean, sd);
+  EXPECT_LT(sd[0], 1.0);
+  EXPECT_NEAR(mean[0], 128, 1.0);
+  RawFrameLayout wrong = layout;
+  wrong.width = 640;
+  auto s = (*builder)->rectified_left_view({raw, wrong, 0, 0}, view);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("calibration is for 320x240"), std::string::npos) << s.error().message;
+}
+
 TEST(ImageScanBuilder, NeedsTheExtrinsics) {
   CameraDescription c = small_rig();
   c.T_base_head.reset();

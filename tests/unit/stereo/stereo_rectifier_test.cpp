@@ -94,6 +94,57 @@ TEST(StereoRectifier, ReusesCallerImagesAndRejectsWrongSizes) {
   EXPECT_NE(s.error().message.find("640x480"), std::string::npos) << s.error().message;
 }
 
+// Labels must land where their pixels' colours land: a full-resolution image of 24 px blocks whose grey
+// value is the block's label, downscaled by area and rectified as the image path does, against the label
+// image carried by rectify_left_labels. Away from block edges (where the colour interpolates) they agree.
+TEST_P(RectifierAtScale, LabelsFollowTheirPixelsThroughRectification) {
+  const double scale = GetParam();
+  const CameraDescription cam = synthetic_camera();
+  auto rect = StereoRectifier::create(cam, scale);
+  ASSERT_TRUE(rect.ok()) << rect.error().message;
+  cv::Mat labels(cam.image_size, CV_8UC1);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      labels.at<uint8_t>(y, x) = static_cast<uint8_t>(10 + ((x / 24) * 7 + (y / 24) * 13) % 240);
+  cv::Mat image = labels;
+  if (scale != 1.0) cv::resize(labels, image, rect->input_size(), 0, 0, cv::INTER_AREA);
+  cv::Mat rectified, rectified_labels;
+  ASSERT_TRUE(rect->rectify_left(image, rectified).ok());
+  ASSERT_TRUE(rect->rectify_left_labels(labels, 255, rectified_labels).ok());
+  ASSERT_EQ(rectified_labels.size(), rect->input_size());
+  ASSERT_EQ(rectified_labels.type(), CV_8UC1);
+  // Pixels whose 5x5 neighbourhood carries one label are block interiors.
+  cv::Mat lo, hi;
+  cv::erode(rectified_labels, lo, cv::Mat::ones(5, 5, CV_8U));
+  cv::dilate(rectified_labels, hi, cv::Mat::ones(5, 5, CV_8U));
+  int interior = 0, agree = 0;
+  for (int y = 2; y < rectified.rows - 2; ++y) {
+    for (int x = 2; x < rectified.cols - 2; ++x) {
+      if (lo.at<uint8_t>(y, x) != hi.at<uint8_t>(y, x)) continue;
+      ++interior;
+      agree += std::abs(rectified.at<uint8_t>(y, x) - rectified_labels.at<uint8_t>(y, x)) <= 1;
+    }
+  }
+  EXPECT_GT(interior, rectified.total() / 4);
+  EXPECT_GT(agree, 0.995 * interior) << agree << " of " << interior;
+}
+
+TEST(StereoRectifier, LabelImagesMustBeFullSizeAndEightBit) {
+  auto rect = StereoRectifier::create(synthetic_camera(), 0.5);
+  ASSERT_TRUE(rect.ok());
+  cv::Mat out;
+  for (const cv::Mat& bad : {cv::Mat(480, 640, CV_8UC1, cv::Scalar(1)), cv::Mat(960, 1280, CV_8UC3)}) {
+    auto s = rect->rectify_left_labels(bad, 11, out);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error().message.find("expected 8-bit single-channel 1280x960"), std::string::npos)
+        << s.error().message;
+  }
+  cv::Mat left(480, 640, CV_8UC3, cv::Scalar::all(100)), right = left.clone(), lo, ro, only;
+  ASSERT_TRUE(rect->rectify(left, right, lo, ro).ok());
+  ASSERT_TRUE(rect->rectify_left(left, only).ok());
+  EXPECT_EQ(cv::norm(lo, only, cv::NORM_INF), 0);  // the left half of rectify(), exactly
+}
+
 TEST(StereoRectifier, InconsistentCalibrationsAreErrors) {
   auto expect_error = [](const CameraDescription& c, double scale, const std::string& fragment) {
     auto r = StereoRectifier::create(c, scale);
