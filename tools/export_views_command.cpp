@@ -190,8 +190,7 @@ void register_export_views_command(CLI::App& app, CommandContext& ctx) {
                   "label of rectified pixels that come from outside the frame (11 = CamVid void)")
       ->capture_default_str()
       ->check(CLI::Range(0, 255));
-  cmd->add_flag("--force", args->force,
-                "write into a non-empty folder (files of the same name are replaced)");
+  cmd->add_flag("--force", args->force, "replace a non-empty OUT folder");
   cmd->callback([args, &ctx] { ctx.exit_code = run_export(*args); });
 }
 

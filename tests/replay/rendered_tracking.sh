@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# A cheap regression guard on the image path (issue 3, acceptance 4; the full run is ten 10-scan sessions,
+# see BENCHMARKS.md): two rendered sessions on the embedded campus map (trees on), 5 scans each, localized
+# from their raw frames (decode, rectify, disparity, classifier config/classifier/sim.yaml, reprojection).
+# Fails when either does not converge within 3 scans or the pooled ATE after convergence exceeds 0.5 m.
+# About a minute of rendering and a few seconds of replay per session on one core.
+set -euo pipefail
+LINELOC="$1"
+ROOT="$2"
+[ -f "$ROOT/config/classifier/sim.yaml" ] || { echo "skip: no config/classifier/sim.yaml"; exit 77; }
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+sessions=()
+for seed in 2 4; do
+  "$LINELOC" sim --map "$ROOT/config/maps/campus.yaml" --scans 5 --seed "$seed" --frames --out "$TMP/s$seed" \
+    >/dev/null 2>&1
+  sessions+=("$TMP/s$seed")
+done
+"$LINELOC" suite "${sessions[@]}" --from frames --model "$ROOT/config/classifier/sim.yaml" --within 3 \
+  --min-converged 2 --max-ate 0.5
