@@ -11,7 +11,7 @@ ROOT="$2"
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
 sessions=()
-for seed in 2 4; do
+for seed in 3 5; do
   "$LINELOC" sim --map "$ROOT/config/maps/campus.yaml" --scans 5 --seed "$seed" --frames --out "$TMP/s$seed" \
     >/dev/null 2>&1
   sessions+=("$TMP/s$seed")
