@@ -14,8 +14,8 @@
 #include "daemon/process/realtime.hpp"
 #include "daemon/record/session_recorder.hpp"
 #include "daemon/sim_world.hpp"
-#include "drivers/sim/sim_robot.hpp"
 #include "drivers/common/health.hpp"
+#include "drivers/sim/sim_robot.hpp"
 
 namespace lineloc::daemon {
 
