@@ -91,8 +91,9 @@ void Linelocd::localization_thread() {
       counters_.last_scan_duration_s.store(job.build_s + correction_s);
       counters_.converged.store(u.converged);
       spdlog::info(
-          "scan {}: ({:.2f}, {:.2f}, {:.1f} deg) {} , {} points, stereo {:.2f} s, correction {:.2f} s", n,
-          u.pose.x, u.pose.y, u.pose.theta * 180.0 / M_PI, u.converged ? "converged" : "searching",
+          "scan {}: ({:.2f}, {:.2f}, {:.1f} deg) {}, {} points, sweep and stereo {:.2f} s, correction {:.2f} "
+          "s",
+          n, u.pose.x, u.pose.y, u.pose.theta * 180.0 / M_PI, u.converged ? "converged" : "searching",
           job.scan.points.size(), job.build_s, correction_s);
       if ((stop_after > 0 && n >= static_cast<uint64_t>(stop_after)) || job.last) {
         finished_.store(true, std::memory_order_release);
