@@ -5,10 +5,13 @@
 // Thread context: main thread (start, stop); make_camera's source is then driven by the camera thread.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "core/common/result.hpp"
 #include "core/map/line_map.hpp"
@@ -18,7 +21,8 @@
 
 namespace lineloc::drivers::sim {
 class SimRobot;
-}
+class RenderedCameraSource;
+}  // namespace lineloc::drivers::sim
 
 namespace lineloc::daemon {
 
@@ -35,12 +39,20 @@ class SimWorld {
   drivers::sim::SimRobot& robot() { return *robot_; }
   // The map the localizer gets: the world's map drawn with errors (sim.map_errors) or the map itself.
   const LineMap& localizer_map() const;
-  // Writes the route's ground truth (TUM) and stops the devices; idempotent.
+  // Stops the fault schedule and the devices; idempotent.
   void stop();
 
  private:
   SimWorld() = default;
+  // The fault schedule (sim.faults), applied on its own thread at its times after the devices started.
+  void run_faults();
+
   std::unique_ptr<drivers::sim::SimRobot> robot_;
+  std::vector<SimFault> faults_;
+  drivers::sim::RenderedCameraSource* camera_ =
+      nullptr;  // owned by the daemon's devices; set before faults run
+  std::thread faults_thread_;
+  std::atomic<bool> stop_faults_{false};
   std::optional<InitialPose> rough_start_;
   std::filesystem::path ground_truth_;
   bool stopped_ = false;

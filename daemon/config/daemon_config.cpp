@@ -190,9 +190,49 @@ Status read_realtime(const YamlSection& sec, RealtimeConfig& r) {
   return ok_status();
 }
 
+Status read_faults(const YamlSection& sec, std::vector<SimFault>& out) {
+  const YAML::Node& list = sec.node();
+  if (!list || list.IsNull()) return ok_status();
+  if (!list.IsSequence()) {
+    return Error{sec.source() + ":" + std::to_string(list.Mark().line + 1) + ": sim.faults: expected a list"};
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlSection f(list[i], "sim.faults[" + std::to_string(i) + "]", sec.source());
+    LINELOC_TRY(f.expect({"at", "pantilt_hangup", "can_silence", "camera_drop"}));
+    SimFault fault;
+    if (!f.has("at")) return Error{f.where("at") + ": required (seconds after the start)"};
+    LINELOC_TRY(f.read("at", fault.at, 0, 1e6));
+    int kinds = 0;
+    if (f.has("pantilt_hangup")) {
+      fault.kind = SimFault::Kind::kPanTiltHangUp;
+      LINELOC_TRY(f.read("pantilt_hangup", fault.value, 0.01, 600));
+      ++kinds;
+    }
+    if (f.has("can_silence")) {
+      fault.kind = SimFault::Kind::kCanSilence;
+      LINELOC_TRY(f.read("can_silence", fault.value, 0.01, 600));
+      ++kinds;
+    }
+    if (f.has("camera_drop")) {
+      fault.kind = SimFault::Kind::kCameraDrop;
+      int frames = 0;
+      LINELOC_TRY(f.read("camera_drop", frames, 1, 1000));
+      fault.value = frames;
+      ++kinds;
+    }
+    if (kinds != 1) {
+      return Error{f.where("at") +
+                   ": give exactly one of pantilt_hangup (s), can_silence (s), camera_drop (frames)"};
+    }
+    out.push_back(fault);
+  }
+  return ok_status();
+}
+
 Status read_sim(const YamlSection& sec, const fs::path& dir, SimConfig& s) {
   LINELOC_TRY(sec.expect({"world", "seed", "scans", "spacing", "stand_time", "trees", "map_errors",
-                          "stop_after_scans", "start_sigma", "ground_truth"}));
+                          "stop_after_scans", "start_sigma", "ground_truth", "faults"}));
+  LINELOC_TRY(read_faults(sec.section("faults"), s.faults));
   LINELOC_TRY(resolve_input(sec, "world", dir, s.world));
   LINELOC_TRY(sec.read("seed", s.seed));
   LINELOC_TRY(sec.read("scans", s.scans, 1, 100000));

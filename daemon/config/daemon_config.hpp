@@ -73,6 +73,14 @@ struct StateConfig {
   bool warm_start = true;
 };
 
+// A fault the sim profile injects into its simulated devices, for the fault tests (issue 5, acceptance 4).
+struct SimFault {
+  enum class Kind { kPanTiltHangUp, kCanSilence, kCameraDrop };
+  Kind kind = Kind::kPanTiltHangUp;
+  double at = 0;     // seconds after the simulated devices started
+  double value = 0;  // seconds (pantilt_hangup, can_silence) or frames (camera_drop)
+};
+
 struct SimConfig {
   std::filesystem::path world;  // the map the world is extruded from; empty = localization.map
   uint64_t seed = 1;
@@ -84,6 +92,7 @@ struct SimConfig {
   int stop_after_scans = 0;            // > 0: exit cleanly after this many scans (for tests and the demo)
   double start_sigma = 5.0;            // metres of noise on the rough start given to the localizer
   std::filesystem::path ground_truth;  // where to write the route's truth (TUM); empty = state dir
+  std::vector<SimFault> faults;  // `faults: [{at: 40, pantilt_hangup: 3}, {at: 90, can_silence: 2}, ...]`
 };
 
 struct ReplayConfig {

@@ -35,6 +35,7 @@ void Linelocd::pose_thread() {
   uint64_t seq = 0;
   const auto& noise = config_.localization.options.motion;
   const double stopped_speed = config_.acquisition.stopped_speed;
+  const int64_t odometry_timeout_ns = static_cast<int64_t>(config_.odometry.timeout * 1e9);
   const auto publish = [&](protocol::PoseSource source, int64_t t_ns, double t_unix) {
     const Pose2 pose = map_from_odom.compose(motion.odom);
     protocol::PoseMessage m;
@@ -67,7 +68,18 @@ void Linelocd::pose_thread() {
   while (!stopping()) {
     beat(ThreadId::kPose);
     pollfd fds[2] = {{odometry_.fd(), POLLIN, 0}, {updates_.fd(), POLLIN, 0}};
-    if (::poll(fds, 2, 200) <= 0) continue;
+    const int ready = ::poll(fds, 2, 100);
+    // Odometry silent past its timeout: the robot may be moving unseen, so the pose is no longer a fix.
+    const int64_t now = drivers::monotonic_ns();
+    if (have_fix && fix.converged && motion.last_data_ns > 0 &&
+        now - motion.last_data_ns > odometry_timeout_ns) {
+      fix.converged = false;
+      counters_.converged.store(false);
+      spdlog::warn("odometry silent for {:.1f} s: the pose is not converged until the next scan",
+                   1e-9 * static_cast<double>(now - motion.last_data_ns));
+      publish(protocol::PoseSource::kOdom, now, unix_at(now));
+    }
+    if (ready <= 0) continue;
     if (fds[0].revents) odometry_.drain();
     if (fds[1].revents) updates_.drain();
     PoseUpdate u;

@@ -70,6 +70,13 @@ FrameStatus RenderedCameraSource::do_next_frame(int64_t deadline_ns, std::span<u
     return FrameStatus::kTimeout;
   }
   if (exposure > now) sleep_until(exposure);
+  for (uint32_t pending = drops_pending_.load(std::memory_order_relaxed); pending > 0;) {
+    if (drops_pending_.compare_exchange_weak(pending, pending - 1, std::memory_order_relaxed)) {
+      last_exposure_ns_ = exposure;  // the frame existed; it just never arrived
+      mutable_stats().driver.drops.fetch_add(1, std::memory_order_relaxed);
+      return FrameStatus::kTimeout;
+    }
+  }
   const HeadAngles head = options_.true_head(exposure);
   lineloc::sim::ViewRequest request;
   request.pose = options_.true_pose(exposure);

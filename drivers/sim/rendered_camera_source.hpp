@@ -19,6 +19,8 @@
 // buffer. Thread context: that of CameraSource (the camera thread); the callbacks run on it.
 #pragma once
 
+#include <atomic>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -59,6 +61,9 @@ class RenderedCameraSource : public CameraSource {
   explicit RenderedCameraSource(RenderedCameraOptions options);
   const char* kind() const override { return "sim-render"; }
   uint64_t frames_rendered() const { return frames_; }  // camera thread
+  // Fault injection (any thread): the next `frames` frames are lost on the way, as when the bus drops
+  // isochronous packets: next_frame returns kTimeout for each after one frame period; counted as drops.
+  void drop_next(uint32_t frames) { drops_pending_.fetch_add(frames, std::memory_order_relaxed); }
   // The world and camera the frames show (camera thread, after configure).
   const lineloc::sim::WorldRenderer* renderer() const { return renderer_.get(); }
 
@@ -77,6 +82,7 @@ class RenderedCameraSource : public CameraSource {
   int64_t period_ns_ = 0;
   int64_t last_exposure_ns_ = 0;  // 0 = none yet
   uint64_t frames_ = 0;
+  std::atomic<uint32_t> drops_pending_{0};
 };
 
 }  // namespace lineloc::drivers::sim

@@ -108,6 +108,29 @@ TEST(DaemonConfig, ErrorsNameTheKeyPathAndLine) {
                "replay: only the replay profile takes a replay section");
 }
 
+TEST(DaemonConfig, SimFaultsAreScheduledByKindAndTime) {
+  std::string yaml = minimal_sim();
+  yaml.replace(yaml.find("sim: {scans: 3}"), 15,
+               "sim: {scans: 3, faults: [{at: 31, pantilt_hangup: 3}, {at: 60, can_silence: 2.5}, "
+               "{at: 80, camera_drop: 2}]}");
+  auto c = parse(yaml);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  ASSERT_EQ(c->sim->faults.size(), 3u);
+  EXPECT_EQ(c->sim->faults[0].kind, SimFault::Kind::kPanTiltHangUp);
+  EXPECT_EQ(c->sim->faults[1].kind, SimFault::Kind::kCanSilence);
+  EXPECT_DOUBLE_EQ(c->sim->faults[1].value, 2.5);
+  EXPECT_EQ(c->sim->faults[2].kind, SimFault::Kind::kCameraDrop);
+  EXPECT_DOUBLE_EQ(c->sim->faults[2].at, 80);
+  const std::string base = minimal_sim().substr(0, minimal_sim().find("sim: {scans"));
+  expect_error(base + "sim: {faults: {at: 1}}\n", "sim.faults: expected a list");
+  expect_error(base + "sim: {faults: [{pantilt_hangup: 1}]}\n", "sim.faults[0].at: required");
+  expect_error(base + "sim: {faults: [{at: 1}]}\n", "give exactly one of");
+  expect_error(base + "sim: {faults: [{at: 1, can_silence: 1, camera_drop: 2}]}\n", "give exactly one of");
+  expect_error(base + "sim: {faults: [{at: 1, camera_drop: 0}]}\n",
+               "sim.faults[0].camera_drop: 0 is out of range");
+  expect_error(base + "sim: {faults: [{at: 1, laser: 1}]}\n", "sim.faults[0].laser: unknown key");
+}
+
 TEST(DaemonConfig, ProfileSectionsMustFitTheProfile) {
   std::string hw = minimal_sim();
   hw.replace(hw.find("profile: sim"), 12, "profile: hardware");

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Issue 5, acceptance 4, with the real linelocd and simulated devices (sim profile, faults scheduled by
+# `sim.faults`): the pan-tilt's serial line hangs up mid-sweep -> STATUS shows the head not ok, odometry POSEs
+# continue, and sweeps resume once it is back; the CAN bus goes silent -> odometry degraded and a POSE with
+# converged false; the camera drops frames -> the view is retried and the scan completes.
+# Usage: sim_faults.sh LINELOCD LINELOC SOURCE_DIR   (KEEP=1 keeps the work folder)
+set -euo pipefail
+linelocd="$1" lineloc="$2" src="$3"
+command -v python3 >/dev/null || { echo "sim_faults: python3 is needed"; exit 77; }
+work="$(mktemp -d /tmp/lineloc-sim-faults.XXXXXX)"
+pid="" spy=""
+cleanup() {
+  [ -n "$pid" ] && kill "$pid" 2>/dev/null || true
+  [ -n "$spy" ] && kill "$spy" 2>/dev/null || true
+  [ "${KEEP:-0}" = 1 ] && echo "sim_faults: kept $work" || rm -rf "$work"
+}
+trap cleanup EXIT
+# Stops at about 0, 25, 50, 75, 100 s after the devices start (20 s stands, 5 m legs): the hang-up lands in the
+# second sweep, the silence while standing at the third stop, the drops in the fourth sweep.
+sed -e "s/^  scans: .*/  scans: 6/" \
+    -e "s/^sim:/sim:\n  stop_after_scans: 4\n  faults: [{at: 31, pantilt_hangup: 3}, {at: 60, can_silence: 2}, {at: 80, camera_drop: 2}]/" \
+    "$src/config/sim.yaml" > "$work/sim.yaml"
+mkdir -p "$work/state"
+"$linelocd" --config "$work/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" >"$work/daemon.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  "$lineloc" status --socket "$work/l.sock" >/dev/null 2>&1 && break
+  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "sim_faults: linelocd died"; exit 1; }
+  sleep 0.1
+done
+# STATUS twice a second, stamped, for the whole run.
+( while kill -0 "$pid" 2>/dev/null; do
+    "$lineloc" status --socket "$work/l.sock" --json 2>/dev/null >>"$work/status.jsonl" || true
+    sleep 0.5
+  done ) &
+spy=$!
+"$lineloc" watch --socket "$work/l.sock" --json >"$work/poses.jsonl"
+rc=0
+wait "$pid" || rc=$?
+pid=""
+wait "$spy" 2>/dev/null || true
+spy=""
+grep -E "sim fault|scan [0-9]+:|abandoned|attempt|silent|pantilt" "$work/daemon.log" || true
+[ "$rc" -eq 0 ] || { tail -30 "$work/daemon.log"; echo "sim_faults: linelocd exited $rc"; exit 1; }
+python3 - "$work/status.jsonl" "$work/poses.jsonl" "$work/daemon.log" <<'PY'
+import json, sys
+statuses = [json.loads(l) for l in open(sys.argv[1]) if l.startswith("{")]
+poses = [json.loads(l) for l in open(sys.argv[2]) if l.startswith('{"class":"POSE"')]
+log = open(sys.argv[3]).read()
+def state(s, name):
+    return next((d["state"] for d in s["drivers"] if d["name"] == name), None)
+checks = []
+head_not_ok = [s for s in statuses if state(s, "pantilt") != "ok"]
+checks.append(("STATUS showed the pan-tilt not ok during the hang-up", bool(head_not_ok)))
+if head_not_ok:
+    t0, t1 = head_not_ok[0]["t_mono"], head_not_ok[-1]["t_mono"]
+    odom = [p["t_mono"] for p in poses if p["source"] == "odom" and t0 - 1 <= p["t_mono"] <= t1 + 1]
+    gaps = [b - a for a, b in zip(odom, odom[1:])]
+    checks.append((f"odometry POSEs continued while the head was away (max gap {max(gaps, default=99):.3f} s)",
+                   bool(gaps) and max(gaps) < 0.5))
+    later = [p for p in poses if p["source"] == "scan" and p["t_mono"] > t1]
+    checks.append((f"sweeps resumed after the head came back ({len(later)} scans later)", len(later) >= 1))
+checks.append(("STATUS showed the odometry not ok during the CAN silence",
+               any(state(s, "odometry") != "ok" for s in statuses)))
+checks.append(("a POSE reported converged false after the silence",
+               any(not p["converged"] for p in poses if "silent" in log) and "odometry silent" in log))
+checks.append(("the camera's dropped frames were retried", "attempt 1 of" in log))
+scans = sum(1 for p in poses if p["source"] == "scan")
+checks.append((f"the run still delivered its scans ({scans})", scans >= 4))
+for what, ok in checks:
+    print(("ok      " if ok else "FAILED  ") + what)
+sys.exit(0 if all(ok for _, ok in checks) else 1)
+PY
+echo "sim_faults: ok"
