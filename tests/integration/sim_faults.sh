@@ -15,10 +15,10 @@ cleanup() {
   [ "${KEEP:-0}" = 1 ] && echo "sim_faults: kept $work" || rm -rf "$work"
 }
 trap cleanup EXIT
-# Stops at about 0, 25, 50, 75, 100 s after the devices start (20 s stands, 5 m legs): the hang-up lands in the
-# second sweep, the silence while standing at the third stop, the drops in the fourth sweep.
-sed -e "s/^  scans: .*/  scans: 6/" \
-    -e "s/^sim:/sim:\n  stop_after_scans: 4\n  faults: [{at: 31, pantilt_hangup: 3}, {at: 60, can_silence: 2}, {at: 80, camera_drop: 2}]/" \
+# Stops at about 0, 25, 50, 75, 100, 125 s after the devices start (20 s stands, 5 m legs): the hang-up lands
+# in the second sweep, the drops in the fourth, the silence at the fifth stop, once the pose has converged.
+sed -e "s/^  scans: .*/  scans: 7/" \
+    -e "s/^sim:/sim:\n  stop_after_scans: 5\n  faults: [{at: 31, pantilt_hangup: 3}, {at: 80, camera_drop: 2}, {at: 110, can_silence: 2}]/" \
     "$src/config/sim.yaml" > "$work/sim.yaml"
 mkdir -p "$work/state"
 "$linelocd" --config "$work/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" >"$work/daemon.log" 2>&1 &
@@ -60,13 +60,20 @@ if head_not_ok:
                    bool(gaps) and max(gaps) < 0.5))
     later = [p for p in poses if p["source"] == "scan" and p["t_mono"] > t1]
     checks.append((f"sweeps resumed after the head came back ({len(later)} scans later)", len(later) >= 1))
-checks.append(("STATUS showed the odometry not ok during the CAN silence",
-               any(state(s, "odometry") != "ok" for s in statuses)))
-checks.append(("a POSE reported converged false after the silence",
-               any(not p["converged"] for p in poses if "silent" in log) and "odometry silent" in log))
+# (Before the first scan the bus may not be connected yet: that is start-up, not the fault.)
+first_scan = min((p["t_mono"] for p in poses if p["source"] == "scan"), default=float("inf"))
+silent = [s for s in statuses if state(s, "odometry") != "ok" and s["t_mono"] > first_scan]
+checks.append(("STATUS showed the odometry not ok during the CAN silence", bool(silent)))
+if silent:
+    t_silent = silent[0]["t_mono"]
+    before = [p for p in poses if p["t_mono"] < t_silent - 1]
+    was_converged = bool(before) and before[-1]["converged"]
+    unconverged = [p for p in poses if t_silent - 1 <= p["t_mono"] and not p["converged"]]
+    checks.append((f"the pose was converged before the silence ({was_converged}) and a POSE said converged false "
+                   f"after it ({len(unconverged)})", was_converged and bool(unconverged)))
 checks.append(("the camera's dropped frames were retried", "attempt 1 of" in log))
 scans = sum(1 for p in poses if p["source"] == "scan")
-checks.append((f"the run still delivered its scans ({scans})", scans >= 4))
+checks.append((f"the run still delivered its scans ({scans})", scans >= 5))
 for what, ok in checks:
     print(("ok      " if ok else "FAILED  ") + what)
 sys.exit(0 if all(ok for _, ok in checks) else 1)
