@@ -52,10 +52,12 @@ foreach(script ${INTEGRATION_TEST_SCRIPTS})
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(integration.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
-if(TEST integration.sim_route)
-  # Real time: the route's stand times must hold a six-view sweep with renders, so nothing runs beside it.
-  set_tests_properties(integration.sim_route PROPERTIES RUN_SERIAL TRUE)
-endif()
+foreach(real_time integration.sim_route integration.sim_faults)
+  if(TEST ${real_time})
+    # Real time: the route's stand times must hold a six-view sweep with renders, so nothing runs beside it.
+    set_tests_properties(${real_time} PROPERTIES RUN_SERIAL TRUE)
+  endif()
+endforeach()
 
 # Acceptance runs (many simulated sessions): label "replay"; slow, run by the README's test command too.
 file(GLOB ACCEPT_SCRIPTS CONFIGURE_DEPENDS replay/*.sh)
