@@ -25,8 +25,9 @@ class SeqLock {
     std::memcpy(words.data(), &value, sizeof(T));
     const uint64_t s = seq_.load(std::memory_order_relaxed);
     seq_.store(s + 1, std::memory_order_relaxed);  // odd: a write is in progress
-    std::atomic_thread_fence(std::memory_order_release);
-    for (std::size_t i = 0; i < kWords; ++i) words_[i].store(words[i], std::memory_order_relaxed);
+    // Release stores (no standalone fences: GCC's TSan rejects them): a reader that sees any new word also
+    // sees the odd sequence stored before it, and so retries.
+    for (std::size_t i = 0; i < kWords; ++i) words_[i].store(words[i], std::memory_order_release);
     seq_.store(s + 2, std::memory_order_release);
   }
 
@@ -38,8 +39,8 @@ class SeqLock {
       before = seq_.load(std::memory_order_acquire);
       if (before == 0) return false;
       if (before & 1) continue;
-      for (std::size_t i = 0; i < kWords; ++i) words[i] = words_[i].load(std::memory_order_relaxed);
-      std::atomic_thread_fence(std::memory_order_acquire);
+      // Acquire loads keep the second sequence read after every word read.
+      for (std::size_t i = 0; i < kWords; ++i) words[i] = words_[i].load(std::memory_order_acquire);
       if (seq_.load(std::memory_order_relaxed) == before) break;
     }
     std::memcpy(static_cast<void*>(&out), words.data(), sizeof(T));  // trivially copyable (asserted)
