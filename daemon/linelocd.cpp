@@ -1,5 +1,7 @@
 #include "daemon/linelocd.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 #include <ctime>
 
@@ -95,6 +97,8 @@ Status Linelocd::start(std::function<bool(const protocol::PoseMessage&)> publish
                        std::function<void(ThreadId)> beat, RealtimeReport* realtime,
                        std::optional<std::filesystem::path> record) {
   if (started_.exchange(true)) return Error{"linelocd: already started"};
+  // spdlog's registry is created on first use; create it here, before the threads that log race to it.
+  spdlog::default_logger();
   publish_ = std::move(publish);
   beat_ = std::move(beat);
   realtime_ = realtime;
