@@ -13,6 +13,7 @@
 #include "core/scan/image_scan_builder.hpp"
 #include "core/stereo/stereo_options_yaml.hpp"
 #include "daemon/devices.hpp"
+#include "daemon/pipeline/daemon_clock.hpp"
 #include "daemon/process/realtime.hpp"
 #include "daemon/record/session_recorder.hpp"
 #include "daemon/sim_world.hpp"
@@ -237,12 +238,6 @@ protocol::DriverStatus driver_status(const char* name, const char* kind, drivers
   d.reconnects = s.reconnects;
   d.last_data_age_s = s.last_data_age_s(now_ns);
   return d;
-}
-
-double unix_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/common/executor.hpp"
 #include "core/scan/image_scan_builder.hpp"
 #include "daemon/linelocd.hpp"
+#include "daemon/pipeline/daemon_clock.hpp"
 #include "daemon/record/session_recorder.hpp"
 #include "drivers/common/health.hpp"
 
@@ -23,13 +24,6 @@ namespace {
 constexpr int kViews = 6;
 
 double mono_s() { return 1e-9 * static_cast<double>(drivers::monotonic_ns()); }
-
-double unix_at(int64_t mono_ns) {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  const double now_unix = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-  return now_unix - 1e-9 * static_cast<double>(drivers::monotonic_ns() - mono_ns);
-}
 
 }  // namespace
 

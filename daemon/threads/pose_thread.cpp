@@ -10,21 +10,11 @@
 #include <ctime>
 
 #include "daemon/linelocd.hpp"
+#include "daemon/pipeline/daemon_clock.hpp"
 #include "daemon/record/session_recorder.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
-
-namespace {
-
-double unix_at(int64_t mono_ns) {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  const double now_unix = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-  return now_unix - 1e-9 * static_cast<double>(drivers::monotonic_ns() - mono_ns);
-}
-
-}  // namespace
 
 void Linelocd::pose_thread() {
   MotionState motion;
