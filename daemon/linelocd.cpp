@@ -257,11 +257,22 @@ protocol::StatusMessage Linelocd::status() const {
     const bool unix_bus = devices_->odometry_config().interface.rfind("unix:", 0) == 0;
     m.drivers.push_back(
         driver_status("odometry", unix_bus ? "unix" : "can", odo.health(now), odo.counters(), now));
+    std::lock_guard<std::mutex> lock(rates_mutex_);
+    for (std::size_t i = 0; i < m.drivers.size() && i < driver_rates_.size(); ++i) {
+      m.drivers[i].rate_hz = driver_rates_[i].update(now, m.drivers[i].frames);
+    }
   }
   m.queues = {
       odometry_.status(),     sweep_requests_.status(), sweep_done_.status(), capture_requests_.status(),
       capture_done_.status(), views_.status(),          scans_.status(),      commands_.status(),
       updates_.status()};
+  m.pipeline.odometry_increments = counters_.odometry_increments.load();
+  m.pipeline.odometry_applied = counters_.odometry_applied.load();
+  m.pipeline.odometry_lost = counters_.odometry_lost.load();
+  m.pipeline.sweeps = counters_.sweeps.load();
+  m.pipeline.view_retries = counters_.view_retries.load();
+  m.pipeline.poses_published = counters_.poses_published.load();
+  m.pipeline.publish_refused = counters_.publish_refused.load();
   m.scans = counters_.scans.load();
   m.scans_abandoned = counters_.scans_abandoned.load();
   m.last_scan_duration_s = counters_.last_scan_duration_s.load();

@@ -11,6 +11,7 @@
 // status() on any thread. Every thread beats its heartbeat at least every 250 ms while healthy.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +28,7 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/pipeline/channel.hpp"
 #include "daemon/pipeline/pipeline_messages.hpp"
+#include "daemon/pipeline/rate_meter.hpp"
 #include "daemon/pipeline/seqlock.hpp"
 #include "daemon/server/pose_service.hpp"
 #include "drivers/can_odometry/tick_integrator.hpp"
@@ -62,7 +64,8 @@ struct DaemonCounters {
   std::atomic<uint64_t> poses_published{0};
   std::atomic<uint64_t> publish_refused{0};
   std::atomic<uint64_t> odometry_increments{0};
-  std::atomic<uint64_t> odometry_lost{0};  // increments the odometry channel refused
+  std::atomic<uint64_t> odometry_lost{0};     // increments the odometry channel refused
+  std::atomic<uint64_t> odometry_applied{0};  // increments the pose thread took and applied
   std::atomic<int64_t> last_scan_ns{0};
   std::atomic<double> last_scan_duration_s{0};
   std::atomic<bool> converged{false};
@@ -162,6 +165,9 @@ class Linelocd final : public PoseService {
   std::atomic<bool> finished_{false};
   std::atomic<bool> started_{false};
   DaemonCounters counters_;
+  // STATUS's per-driver rate_hz (camera, pantilt, odometry), sampled whenever STATUS is made.
+  mutable std::mutex rates_mutex_;
+  mutable std::array<RateMeter, 3> driver_rates_;
   mutable std::mutex notes_mutex_;
   std::vector<std::string> notes_;
 };

@@ -14,6 +14,7 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/linelocd.hpp"
+#include "daemon/process/heap.hpp"
 #include "daemon/process/heartbeats.hpp"
 #include "daemon/process/logging.hpp"
 #include "daemon/process/notifier.hpp"
@@ -80,7 +81,19 @@ SavedState saved_state_of(const protocol::PoseMessage& m, const MapIdentity& map
   return s;
 }
 
+// The run's totals, in the log at exit (the soak test reads them; an operator sees what was lost).
+void log_summary(const protocol::StatusMessage& s) {
+  const auto& p = s.pipeline;
+  spdlog::info(
+      "totals: {} scans ({} abandoned), {} sweeps, {} view retries; odometry {} in, {} applied, {} lost; {} "
+      "poses ({} refused by the server)",
+      s.scans, s.scans_abandoned, p.sweeps, p.view_retries, p.odometry_increments, p.odometry_applied,
+      p.odometry_lost, p.poses_published, p.publish_refused);
+}
+
 int run(const Args& args) {
+  // Before any thread allocates: large buffers go to mmap and back at free (daemon/process/heap.hpp).
+  const bool heap_configured = configure_heap();
   // Before any thread exists, so every thread inherits the blocked mask (signals are read from a signalfd).
   auto signals = SignalSet::install();
   if (!signals.ok()) {
@@ -111,6 +124,7 @@ int run(const Args& args) {
   }
   spdlog::info("linelocd {} starting: profile {}, map {}, logging to {}", LINELOC_DAEMON_VERSION,
                config->profile, config->localization.map.string(), journal ? "the journal" : "the console");
+  if (!heap_configured) spdlog::warn("mallopt(M_MMAP_THRESHOLD) refused: the heap may grow by fragmentation");
 
   // State: the directory must work before we say READY; a warm start resumes from the saved pose.
   if (Status s = check_state_directory(config->state.dir); !s.ok()) {
@@ -228,7 +242,9 @@ int run(const Args& args) {
   (*server)->stop();
   server_thread.join();
   server->reset();
-  if (!(*daemon)->stop_within(0.8)) {
+  const bool stopped = (*daemon)->stop_within(0.8);
+  log_summary((*daemon)->status());
+  if (!stopped) {
     // A scan correction cannot be interrupted; the pose is saved and the socket closed, so leave now.
     spdlog::warn("a thread is still busy (a scan correction); exiting without waiting for it");
     spdlog::default_logger()->flush();

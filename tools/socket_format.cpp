@@ -62,6 +62,15 @@ std::string format_status(const protocol::StatusMessage& s) {
           static_cast<unsigned long long>(q.high_water), static_cast<unsigned long long>(q.full));
     }
   }
+  const protocol::PipelineCounters& p = s.pipeline;
+  out += printf_string(
+      "  pipeline: %llu odometry increments, %llu applied, %llu lost; %llu sweeps, %llu view retries; %llu "
+      "poses, %llu "
+      "refused\n",
+      static_cast<unsigned long long>(p.odometry_increments),
+      static_cast<unsigned long long>(p.odometry_applied), static_cast<unsigned long long>(p.odometry_lost),
+      static_cast<unsigned long long>(p.sweeps), static_cast<unsigned long long>(p.view_retries),
+      static_cast<unsigned long long>(p.poses_published), static_cast<unsigned long long>(p.publish_refused));
   const protocol::ServerCounters& c = s.server;
   out += printf_string(
       "  socket: %llu accepted, %llu refused, %llu dropped (slow), %llu bad requests, %llu published, %llu "

@@ -32,6 +32,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   ever_converged_ = false;
   last_converged_ = false;
   challengers_ = ParticleSet{};
+  challenger_wins_ = 0;
   w_slow_ = w_fast_ = 0;
   particles_.clear();
 }
@@ -122,9 +123,10 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
 
 void Localizer::recover(const ScanSamples& samples, double share, CorrectionReport& report) {
   // A scan that sees mostly clutter fits some far place better than the truth; such places do not stay
-  // consistent with the odometry. So a challenger must win twice: a global search nominates the places
+  // consistent with the odometry. So a challenger must keep winning: a global search nominates the places
   // that beat the tracked fit by min_gain, they travel with the odometry, and only if one of them (or a
-  // place near it) beats the tracked fit again at the next scan are particles injected there.
+  // place near it) beats the tracked fit again at each of the next `confirmations` scans are particles
+  // injected there.
   const RecoveryOptions& rec = options_.recovery;
   auto best_of = [&](const ParticleSet& set, std::vector<double>& ll) {
     score(samples, set, ll);
@@ -145,6 +147,8 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
     const double best = best_of(probe, ll);
     report.challenger_gain = best - report.fit;
     challengers_ = ParticleSet{};
+    const int wins = challenger_wins_ + 1;
+    challenger_wins_ = 0;
     if (report.challenger_gain >= rec.min_gain) {
       std::vector<Pose2> top;
       for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
@@ -167,6 +171,13 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
       std::vector<Pose2> centres;
       for (size_t i = 0; i < by_cov.size() && i < static_cast<size_t>(rec.inject_centres); ++i) {
         centres.push_back(top[by_cov[i]]);
+      }
+      if (wins < rec.confirmations && !centres.empty()) {
+        // Not yet: the winners alone go on to the next scan.
+        for (const Pose2& c : centres) challengers_.push_back(c);
+        challenger_wins_ = wins;
+        report.challengers = challengers_.size();
+        return;
       }
       inject_around(centres, share, report);
       return;
@@ -337,7 +348,10 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
     const bool wanted = report.inject_share >= rec.min_inject || !challengers_.poses.empty();
     if (wanted) report.visible_wall = model_->visible_wall_metres(estimate().pose.translation());
-    if (wanted && report.visible_wall < rec.min_visible_wall) challengers_ = ParticleSet{};
+    if (wanted && report.visible_wall < rec.min_visible_wall) {
+      challengers_ = ParticleSet{};
+      challenger_wins_ = 0;
+    }
     if (wanted && report.visible_wall >= rec.min_visible_wall) {
       recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject), report);
       if (report.injected > 0) {

@@ -79,6 +79,7 @@ class Localizer {
   // Places a global search found to fit the last scan clearly better than the tracked particles, moved
   // along with the odometry since; they become particles only if they win the next scan too.
   ParticleSet challengers_;
+  int challenger_wins_ = 0;  // scans the current challengers have won since their nomination
 };
 
 }  // namespace lineloc

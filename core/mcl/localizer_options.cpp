@@ -45,9 +45,10 @@ Status validate(const LocalizerOptions& o) {
   if (!(r.inject_log_penalty >= 0)) return Error{"localization.recovery.inject_log_penalty must be >= 0"};
   if (!(r.min_gain >= 0)) return Error{"localization.recovery.min_gain must be >= 0"};
   if (!(r.min_visible_wall >= 0)) return Error{"localization.recovery.min_visible_wall must be >= 0"};
-  if (r.challengers < 1 || r.challenger_jitter < 0 || r.inject_centres < 1) {
+  if (r.challengers < 1 || r.challenger_jitter < 0 || r.inject_centres < 1 || r.confirmations < 1) {
     return Error{
-        "localization.recovery: need challengers >= 1, inject_centres >= 1 and challenger_jitter >= 0"};
+        "localization.recovery: need challengers >= 1, inject_centres >= 1, challenger_jitter >= 0 and "
+        "confirmations >= 1"};
   }
   const KldOptions& k = o.kld;
   if (!(k.epsilon > 0) || !(k.bin_xy > 0) || !(k.bin_theta_deg > 0)) {

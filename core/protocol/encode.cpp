@@ -43,6 +43,18 @@ Ordered queue_json(const QueueStatus& q) {
   return j;
 }
 
+Ordered pipeline_json(const PipelineCounters& p) {
+  Ordered j;
+  j["odometry_increments"] = p.odometry_increments;
+  j["odometry_applied"] = p.odometry_applied;
+  j["odometry_lost"] = p.odometry_lost;
+  j["sweeps"] = p.sweeps;
+  j["view_retries"] = p.view_retries;
+  j["poses_published"] = p.poses_published;
+  j["publish_refused"] = p.publish_refused;
+  return j;
+}
+
 Ordered server_json(const ServerCounters& s) {
   Ordered j;
   j["accepted"] = s.accepted;
@@ -101,6 +113,7 @@ std::string encode(const StatusMessage& m) {
   j["last_scan_duration_s"] = m.last_scan_duration_s;
   j["converged"] = m.converged;
   j["clients"] = m.clients;
+  j["pipeline"] = pipeline_json(m.pipeline);
   j["server"] = server_json(m.server);
   j["notes"] = m.notes;
   return line(j);

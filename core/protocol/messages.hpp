@@ -60,6 +60,18 @@ struct QueueStatus {
   uint64_t full = 0;        // pushes refused because it was full
 };
 
+// The daemon's pipeline counters (STATUS "pipeline"), filled in by the service: what crossed its channels
+// and what was lost on the way.
+struct PipelineCounters {
+  uint64_t odometry_increments = 0;  // odometry increments put into the odometry channel
+  uint64_t odometry_applied = 0;     // of those, taken and applied by the pose thread
+  uint64_t odometry_lost = 0;        // increments a full odometry channel refused (0 on replay: it waits)
+  uint64_t sweeps = 0;               // pan-tilt sweeps started
+  uint64_t view_retries = 0;         // camera views captured again after a failed capture
+  uint64_t poses_published = 0;      // POSE messages the pose thread made
+  uint64_t publish_refused = 0;      // of those, refused by the hand-over to the server
+};
+
 // The socket server's own counters, filled in by the server like `clients` (a service leaves them zero).
 struct ServerCounters {
   uint64_t accepted = 0;      // connections accepted, refused ones included
@@ -82,6 +94,7 @@ struct StatusMessage {
   double last_scan_duration_s = 0;
   bool converged = false;
   int clients = 0;
+  PipelineCounters pipeline;
   ServerCounters server;
   std::vector<std::string> notes;  // e.g. "SCHED_FIFO refused for camera: Operation not permitted"
 };

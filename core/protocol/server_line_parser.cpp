@@ -105,6 +105,21 @@ Result<QueueStatus> parse_queue(const Json& j) {
   return q;
 }
 
+Status parse_pipeline_counters(const Json& j, PipelineCounters& p) {
+  Error e;
+  const char* w = "STATUS pipeline";
+  const bool ok =
+      read_optional(j, "odometry_increments", w, detail::optional_count, p.odometry_increments, e) &&
+      read_optional(j, "odometry_applied", w, detail::optional_count, p.odometry_applied, e) &&
+      read_optional(j, "odometry_lost", w, detail::optional_count, p.odometry_lost, e) &&
+      read_optional(j, "sweeps", w, detail::optional_count, p.sweeps, e) &&
+      read_optional(j, "view_retries", w, detail::optional_count, p.view_retries, e) &&
+      read_optional(j, "poses_published", w, detail::optional_count, p.poses_published, e) &&
+      read_optional(j, "publish_refused", w, detail::optional_count, p.publish_refused, e);
+  if (!ok) return e;
+  return ok_status();
+}
+
 Status parse_server_counters(const Json& j, ServerCounters& s) {
   Error e;
   const char* w = "STATUS server";
@@ -150,6 +165,9 @@ Result<ServerMessage> parse_status(const Json& j) {
   if (!ok) return e;
   if (Status s = parse_list(j, "drivers", parse_driver, m.drivers); !s) return s.error();
   if (Status s = parse_list(j, "queues", parse_queue, m.queues); !s) return s.error();
+  if (const auto pipeline = j.find("pipeline"); pipeline != j.end() && pipeline->is_object()) {
+    if (Status s = parse_pipeline_counters(*pipeline, m.pipeline); !s) return s.error();
+  }
   if (const auto server = j.find("server"); server != j.end() && server->is_object()) {
     if (Status s = parse_server_counters(*server, m.server); !s) return s.error();
   }

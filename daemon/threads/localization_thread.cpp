@@ -9,6 +9,7 @@
 
 #include "core/mcl/localizer.hpp"
 #include "daemon/linelocd.hpp"
+#include "daemon/process/heap.hpp"
 #include "drivers/common/health.hpp"
 
 namespace lineloc::daemon {
@@ -90,6 +91,7 @@ void Linelocd::localization_thread() {
       counters_.last_scan_ns.store(job.t_ns);
       counters_.last_scan_duration_s.store(job.build_s + correction_s);
       counters_.converged.store(u.converged);
+      release_free_heap();  // a recovery search's temporaries go back to the kernel (daemon/process/heap.hpp)
       spdlog::info(
           "scan {}: ({:.2f}, {:.2f}, {:.1f} deg) {}, {} points, sweep and stereo {:.2f} s, correction {:.2f} "
           "s",

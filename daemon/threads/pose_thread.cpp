@@ -26,8 +26,11 @@ void Linelocd::pose_thread() {
   const auto& noise = config_.localization.options.motion;
   const double stopped_speed = config_.acquisition.stopped_speed;
   const int64_t odometry_timeout_ns = static_cast<int64_t>(config_.odometry.timeout * 1e9);
-  const auto publish = [&](protocol::PoseSource source, int64_t t_ns, double t_unix) {
-    const Pose2 pose = map_from_odom.compose(motion.odom);
+  // Publishes the pose at odometry pose `odom`, which was the robot's at t_ns: a scan's POSE is the posterior
+  // at the scan (its time and its pose; the correction may finish seconds later, after the robot drove on),
+  // an odom POSE the latest odometry.
+  const auto publish = [&](protocol::PoseSource source, int64_t t_ns, double t_unix, const Pose2& odom) {
+    const Pose2 pose = map_from_odom.compose(odom);
     protocol::PoseMessage m;
     m.seq = ++seq;
     m.t = t_unix;
@@ -67,7 +70,7 @@ void Linelocd::pose_thread() {
       counters_.converged.store(false);
       spdlog::warn("odometry silent for {:.1f} s: the pose is not converged until the next scan",
                    1e-9 * static_cast<double>(now - motion.last_data_ns));
-      publish(protocol::PoseSource::kOdom, now, unix_at(now));
+      publish(protocol::PoseSource::kOdom, now, unix_at(now), motion.odom);
     }
     if (ready <= 0) continue;
     if (fds[0].revents) odometry_.drain();
@@ -82,12 +85,13 @@ void Linelocd::pose_thread() {
       travelled_since_fix = turned_since_fix = 0;
       const int64_t t_ns = u.has_odom ? u.t_ns : drivers::monotonic_ns();
       publish(u.from_scan ? protocol::PoseSource::kScan : protocol::PoseSource::kOdom, t_ns,
-              u.has_odom ? u.t_unix : unix_at(t_ns));
+              u.has_odom ? u.t_unix : unix_at(t_ns), odom_at);
     }
     drivers::OdometryIncrement inc;
     bool moved = false;
     int64_t t_last = 0;
     while (odometry_.pop(inc)) {
+      counters_.odometry_applied.fetch_add(1, std::memory_order_relaxed);
       const double dist = 0.5 * std::abs(inc.d_left + inc.d_right);
       const double dt =
           motion.last_data_ns > 0 ? 1e-9 * static_cast<double>(inc.t_ns - motion.last_data_ns) : 0;
@@ -105,7 +109,7 @@ void Linelocd::pose_thread() {
     }
     if (moved) {
       motion_.store(motion);
-      if (have_fix) publish(protocol::PoseSource::kOdom, t_last, unix_at(t_last));
+      if (have_fix) publish(protocol::PoseSource::kOdom, t_last, unix_at(t_last), motion.odom);
     }
   }
 }

@@ -110,3 +110,46 @@ TEST(Localizer, PaperSensorModelTracksFromAKnownStart) {
 
 }  // namespace
 }  // namespace lineloc
+
+namespace lineloc {
+namespace {
+
+// Tracks at A, then is carried to B without odometry; returns the scan (counted from the kidnap) at which
+// recovery first injected particles, and whether the filter ended at B.
+std::pair<int, bool> scans_until_injection(int confirmations) {
+  const LineMap map = testing::synthetic_city();
+  LocalizerOptions o = small_options();
+  o.recovery.confirmations = confirmations;
+  auto loc = Localizer::create(map, o, 11, serial_executor());
+  if (!loc.ok()) return {-2, false};
+  Pose2 truth{70.5, 70.5, 0.3};
+  (*loc)->reset(InitialPose{70.5, 70.5, 1.0, 0.3, 0.1});
+  for (int k = 0; k < 4; ++k) (*loc)->correct(testing::ideal_scan(map, truth));
+  truth = Pose2{20.5, 120.5, -1.2};  // kidnapped: about 70 m away, no odometry of it
+  int injected_at = -1;
+  CorrectionReport r;
+  for (int k = 0; k < 8; ++k) {
+    r = (*loc)->correct(testing::ideal_scan(map, truth));
+    if (injected_at < 0 && r.injected > 0) injected_at = k;
+  }
+  return {injected_at, (r.estimate.pose.translation() - truth.translation()).norm() < 1.0};
+}
+
+TEST(LocalizerRecovery, AChallengerMustWinTheConfiguredNumberOfScansBeforeInjection) {
+  const auto [once, found_once] = scans_until_injection(1);
+  const auto [twice, found_twice] = scans_until_injection(2);
+  // Scan 0 after the kidnap nominates places; with one confirmation scan 1 injects, with two scan 2 does.
+  ASSERT_GE(once, 1);
+  EXPECT_EQ(twice, once + 1);
+  EXPECT_TRUE(found_once);
+  EXPECT_TRUE(found_twice);
+}
+
+TEST(LocalizerRecovery, ConfirmationsBelowOneAreRejected) {
+  auto bad = localizer_options_from_yaml(YAML::Load("recovery: {confirmations: 0}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("confirmations"), std::string::npos) << bad.error().message;
+}
+
+}  // namespace
+}  // namespace lineloc

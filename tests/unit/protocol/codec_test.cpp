@@ -54,6 +54,10 @@ TEST(Encode, StatusRoundTrips) {
   s.last_scan_duration_s = 6.5;
   s.clients = 3;
   s.server.dropped_slow = 2;
+  s.pipeline.odometry_increments = 1234;
+  s.pipeline.odometry_applied = 1229;
+  s.pipeline.odometry_lost = 5;
+  s.pipeline.view_retries = 7;
   s.notes.push_back("SCHED_FIFO refused");
   const std::string line = encode(s);
   EXPECT_EQ(line.find('\n'), line.size() - 1);
@@ -77,6 +81,11 @@ TEST(Encode, StatusRoundTrips) {
   EXPECT_EQ(t.scans, 4u);
   EXPECT_EQ(t.clients, 3);
   EXPECT_EQ(t.server.dropped_slow, 2u);
+  EXPECT_EQ(t.pipeline.odometry_increments, 1234u);
+  EXPECT_EQ(t.pipeline.odometry_applied, 1229u);
+  EXPECT_EQ(t.pipeline.odometry_lost, 5u);
+  EXPECT_EQ(t.pipeline.view_retries, 7u);
+  EXPECT_EQ(t.pipeline.sweeps, 0u);
   EXPECT_EQ(t.notes, s.notes);
 }
 
