@@ -52,6 +52,11 @@ foreach(script ${INTEGRATION_TEST_SCRIPTS})
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(integration.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
+if(TEST integration.replay_soak)
+  # The suite's soak is a guard (2 loops of a 50-scan session); the 1000-scan acceptance run is
+  # `bash tests/integration/replay_soak.sh build/linelocd build/lineloc .` (BENCHMARKS.md).
+  set_tests_properties(integration.replay_soak PROPERTIES ENVIRONMENT "SCANS=100")
+endif()
 foreach(real_time integration.sim_route integration.sim_faults)
   if(TEST ${real_time})
     # Real time: the route's stand times must hold a six-view sweep with renders, so nothing runs beside it.
