@@ -90,6 +90,7 @@ void Linelocd::pose_thread() {
     drivers::OdometryIncrement inc;
     bool moved = false;
     int64_t t_last = 0;
+    double t_last_unix = 0;
     while (odometry_.pop(inc)) {
       counters_.odometry_applied.fetch_add(1, std::memory_order_relaxed);
       const double dist = 0.5 * std::abs(inc.d_left + inc.d_right);
@@ -103,13 +104,14 @@ void Linelocd::pose_thread() {
           dt > 0 && (dist / dt > stopped_speed || std::abs(inc.delta.theta) / dt > M_PI / 180.0);
       if (moving || motion.last_motion_ns == 0) motion.last_motion_ns = inc.t_ns;
       motion.last_data_ns = inc.t_ns;
-      if (recorder_) recorder_->record_odometry(unix_at(inc.t_ns), motion.odom);
+      t_last_unix = inc.t_unix > 0 ? inc.t_unix : unix_at(inc.t_ns);
+      if (recorder_) recorder_->record_odometry(t_last_unix, motion.odom);
       moved = true;
       t_last = inc.t_ns;
     }
     if (moved) {
       motion_.store(motion);
-      if (have_fix) publish(protocol::PoseSource::kOdom, t_last, unix_at(t_last), motion.odom);
+      if (have_fix) publish(protocol::PoseSource::kOdom, t_last, t_last_unix, motion.odom);
     }
   }
 }

@@ -75,6 +75,7 @@ void Linelocd::replay_thread() {
         const double d = std::hypot(inc.delta.x, inc.delta.y) * (inc.delta.x < 0 ? -1.0 : 1.0);
         inc.d_left = inc.d_right = d;
         inc.t_ns = drivers::monotonic_ns();
+        inc.t_unix = odo[next_odo].t;
         prev = odo[next_odo].pose;
         ++next_odo;
         if (!push_waiting(odometry_, inc, stop_)) return;

@@ -19,6 +19,9 @@ struct OdometryIncrement {
   double d_right = 0;
   int64_t d_left_ticks = 0;
   int64_t d_right_ticks = 0;
+  // Unix time the data belongs to when it is not now: a replayed session's own clock (its POSEs then carry
+  // the session's times, comparable with its ground truth). 0: at t_ns on this machine's clock.
+  double t_unix = 0;
 };
 
 class TickIntegrator {

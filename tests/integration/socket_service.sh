@@ -106,16 +106,29 @@ sleep 1.5  # at least one state write (period 0.5 s) after that fix
 kill -KILL "$pid"
 wait "$pid" 2>/dev/null || true
 pid=""
-saved=$(python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['pose']; print(s['x'], s['y'])" "$work/state/state.json")
+saved=$(python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print(s['pose']['x'], s['pose']['y'], s['t_unix'])" "$work/state/state.json")
 start_daemon  # the killed daemon left its socket file: a stale one is replaced
 first=$("$lineloc" watch --socket "$sock" --json -n 1)
-python3 - "$saved" "$first" <<'PY'
-import json, math, sys
-x, y = map(float, sys.argv[1].split())
+# The replay's POSEs carry the session's clock, so the saved pose can be held against the session's ground
+# truth at its time: the robot stands where it was killed, and the restarted daemon must resume within 1 m.
+python3 - "$saved" "$first" "$work/session/groundtruth.tum" <<'PY'
+import bisect, json, math, sys
+x, y, t = map(float, sys.argv[1].split())
 p = json.loads(sys.argv[2])
+gt = [list(map(float, l.split()[:3])) for l in open(sys.argv[3]) if l.strip() and not l.startswith("#")]
+ts = [g[0] for g in gt]
+i = bisect.bisect_left(ts, t)
+if i <= 0 or i >= len(gt):
+    sys.exit(f"socket_service: the saved pose's time {t:.3f} is outside the ground truth ({ts[0]:.3f}..{ts[-1]:.3f})")
+a, b = gt[i - 1], gt[i]
+f = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 0.0
+tx, ty = a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])
+saved_err = math.hypot(x - tx, y - ty)
 d = math.hypot(p["x"] - x, p["y"] - y)
-print(f"first pose after the restart is {d:.3f} m from the saved one")
-sys.exit(0 if d <= 1.0 else 1)
+first_err = math.hypot(p["x"] - tx, p["y"] - ty)
+print(f"saved pose {saved_err:.3f} m from the truth at its time; first pose after the restart {d:.3f} m from "
+      f"the saved one, {first_err:.3f} m from the truth where the robot was killed")
+sys.exit(0 if first_err <= 1.0 else 1)
 PY
 grep -q "warm start from" "$work/daemon.log" || { echo "socket_service: no warm start in the log"; exit 1; }
 kill -TERM "$pid"; wait "$pid" || true; pid=""
