@@ -6,6 +6,7 @@
 
 #include "core/eval/trajectory_eval.hpp"
 #include "core/map/map_yaml.hpp"
+#include "core/session/session.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_scan_source.hpp"
 #include "tools/localizer_setup.hpp"
@@ -21,6 +22,7 @@ struct ReplayArgs {
   std::string session;
   std::string out;
   std::string render_dir;
+  std::string scans_dir;
   bool verbose = false;
   ImagePathFlags image;
   LocalizerFlags flags;
@@ -58,8 +60,9 @@ int run(const ReplayArgs& args) {
     return 2;
   }
   if (!args.render_dir.empty()) std::filesystem::create_directories(args.render_dir);
+  if (!args.scans_dir.empty()) std::filesystem::create_directories(args.scans_dir);
   ProgressBar bar("replay");
-  std::string render_error;
+  std::string render_error, scans_error;
   const auto start = std::chrono::steady_clock::now();
   auto result = replay_session(
       *session, **localizer,
@@ -88,6 +91,15 @@ int run(const ReplayArgs& args) {
               r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
               r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
         }
+        if (!args.scans_dir.empty() && scans_error.empty()) {
+          char name[32];
+          std::snprintf(name, sizeof(name), "%04d.ply", step.index);
+          if (Status s = write_ply(std::filesystem::path(args.scans_dir) / name, *step.scan,
+                                   PlyEncoding::kBinaryLittleEndian, true);
+              !s.ok()) {
+            scans_error = s.error().message;
+          }
+        }
         if (args.render_dir.empty() || !render_error.empty()) return;
         ScanFigureInput fig;
         fig.map = &map.value();
@@ -112,6 +124,10 @@ int run(const ReplayArgs& args) {
     return 2;
   }
   if (!render_error.empty()) std::cerr << "lineloc: warning: --render stopped: " << render_error << "\n";
+  if (!scans_error.empty()) {
+    std::cerr << "lineloc: --write-scans failed: " << scans_error << "\n";
+    return 1;
+  }
   if (Status s = write_tum(args.out, result->estimates); !s.ok()) {
     std::cerr << "lineloc: " << s.error().message << "\n";
     return 1;
@@ -143,6 +159,9 @@ void register_replay_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("session", args->session, "session folder (holds session.yaml)")->required();
   cmd->add_option("--out", args->out, "estimated trajectory, TUM format")->required();
   cmd->add_option("--render", args->render_dir, "write one PNG per scan into this folder");
+  cmd->add_option("--write-scans", args->scans_dir,
+                  "write each scan as localized (e.g. the image path's points) as NNNN.ply into this folder "
+                  "(x, y, z, building; the range sigma is not stored)");
   cmd->add_flag("-v,--verbose", args->verbose,
                 "print one line per scan (filter state, error when ground truth exists)");
   args->image.add_to(*cmd);
