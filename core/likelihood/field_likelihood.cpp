@@ -39,6 +39,11 @@ double FieldLikelihood::sigma_for_range(double range) const {
   return std::max(options_.min_sigma, stereo) + options_.map_sigma;
 }
 
+double FieldLikelihood::sigma_for_sample(const ScanSample& sample) const {
+  if (!(sample.range_sigma > 0)) return sigma_for_range(sample.range);
+  return std::max(options_.min_sigma, static_cast<double>(sample.range_sigma)) + options_.map_sigma;
+}
+
 PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sigma_override) const {
   PreparedScan p;
   const size_t n = samples.samples.size();
@@ -49,7 +54,7 @@ PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sig
   std::vector<int> bin_slot(kSigmaBins, -1);
   double total = 0;
   for (const ScanSample& s : samples.samples) {
-    const double sigma = std::max(sigma_for_range(s.range), min_sigma_override);
+    const double sigma = std::max(sigma_for_sample(s), min_sigma_override);
     const int b = sigma_bin(sigma);
     if (bin_slot[b] < 0) {
       bin_slot[b] = static_cast<int>(p.lut.size());

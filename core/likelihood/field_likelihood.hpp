@@ -1,10 +1,12 @@
 // The point-based likelihood field (the default sensor model, DESIGN.md §4): each building sample is scored
 // by its distance to the nearest map wall under a Gaussian whose width grows with range like stereo depth
-// error, sigma = max(min_sigma, Z^2 sigma_d / (f B)) + map_sigma, mixed with a uniform floor so that trees,
+// error, sigma = max(min_sigma, sigma_Z) + map_sigma, mixed with a uniform floor so that trees,
 // missing buildings and map errors of a few metres cost a bounded amount instead of vetoing a pose; samples
 // deep inside a building cost a bounded penalty more (the camera does not see through walls).
 // A scan's score for a pose is the weight-averaged log-likelihood per sample (see MclOptions::evidence for
-// how that becomes a particle weight).
+// how that becomes a particle weight). sigma_Z is the sample's own depth sigma when its points carry one
+// (the image path: measured at the rectified f and B of the views), else the range formula
+// Z^2 sigma_d / (f B) with the options below (point scans, whose PLYs carry no sigma).
 #pragma once
 
 #include <span>
@@ -59,6 +61,8 @@ class FieldLikelihood {
 
   const DistanceField& field() const { return field_; }
   double sigma_for_range(double range) const;
+  // The Gaussian's width for one sample: its own range_sigma when known, else sigma_for_range.
+  double sigma_for_sample(const ScanSample& sample) const;
 
  private:
   const DistanceField& field_;

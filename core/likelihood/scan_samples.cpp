@@ -20,10 +20,18 @@ Status validate(const ScanSampleOptions& o) {
   return validate(o.shape);
 }
 
+double spread_weight(double sigma, double voxel) {
+  const double band =
+      std::sqrt(2.0 * M_PI) * sigma;  // depth of the band a Gaussian fills at its peak density
+  return voxel / std::max(voxel, band);
+}
+
 ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& o) {
   struct Cell {
     double sx = 0, sy = 0, sw = 0;
+    double ss2 = 0;  // sum of squared range sigmas
     int n = 0;
+    bool sigma_known = true;
     uint32_t order = 0;
   };
   ScanSamples out;
@@ -45,6 +53,8 @@ ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& o) 
     c.sx += p.x;
     c.sy += p.y;
     c.sw += o.use_building ? std::clamp(p.building, 0.0f, 1.0f) : 1.0f;
+    c.ss2 += static_cast<double>(p.range_sigma) * p.range_sigma;
+    c.sigma_known = c.sigma_known && p.range_sigma > 0;
     ++c.n;
   }
   // Sort by insertion order so the result does not depend on the hash table's iteration order.
@@ -62,6 +72,14 @@ ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& o) 
     s.y = static_cast<float>(c->sy / c->n);
     s.weight = static_cast<float>(w);
     s.range = std::hypot(s.x, s.y);
+    // RMS rather than the sigma of the voxel's mean: neighbouring stereo pixels share their matching
+    // error (one SGBM window, one smoothness path), so averaging them does not shrink it.
+    s.range_sigma = c->sigma_known ? static_cast<float>(std::sqrt(c->ss2 / c->n)) : 0.0f;
+    if (o.spread_weighting) {
+      const double sigma = s.range_sigma > 0 ? static_cast<double>(s.range_sigma)
+                                             : o.shape.range_noise_per_m2 * s.range * s.range;
+      s.weight = static_cast<float>(w * spread_weight(sigma, o.voxel));
+    }
     all.push_back(s);
   }
   // Before the stride, so that every neighbourhood is seen at full density.

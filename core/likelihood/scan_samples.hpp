@@ -1,7 +1,8 @@
 // The per-scan preprocessing shared by the sensor models: an OmniScan reduced to weighted 2D samples in the
 // robot frame. Ground and overhead points are cut by a height band, points are merged on a 2D voxel grid
 // (many stereo points on one wall column are one piece of evidence in a 2D map), and each sample carries its
-// horizontal range so that far, noisier points get a wider error model.
+// horizontal range and, when the points carry one, their depth sigma, so that far, noisier points get a
+// wider error model.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,12 @@ struct ScanSampleOptions {
   double min_building = 0.5;  // samples the classifier calls more likely not building are dropped
   int max_samples = 1500;     // keep at most this many (deterministic stride over the voxel order)
   bool use_building = true;   // false: every point counts as building (the paper's "no classifier" ablation)
-  ShapeWeightOptions shape;   // walls are lines, crowns are blobs (shape_weighting.hpp)
+  // A wall whose depth sigma exceeds the voxel smears over a band about sqrt(2 pi) sigma deep, so it fills
+  // that many more voxels per metre of wall than a sharp one and would outvote it by noise alone. true:
+  // each sample's weight is scaled by voxel / max(voxel, sqrt(2 pi) sigma), so a metre of wall is worth
+  // about the same whatever its range; sigma is the sample's range_sigma, else shape.range_noise_per_m2 r^2.
+  bool spread_weighting = true;
+  ShapeWeightOptions shape;  // walls are lines, crowns are blobs (shape_weighting.hpp)
 };
 
 struct ScanSample {
@@ -37,6 +43,9 @@ struct ScanSample {
   float y = 0;
   float weight = 1;  // mean building probability of the voxel's points
   float range = 0;   // horizontal distance from the robot, metres
+  // RMS depth sigma of the voxel's points (ScanPoint::range_sigma), metres; 0 when any point lacks one:
+  // the sensor models then fall back to their range formula (point scans read from PLY files).
+  float range_sigma = 0;
 };
 
 struct ScanSamples {
@@ -48,5 +57,7 @@ struct ScanSamples {
 
 Status validate(const ScanSampleOptions& options);
 ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& options);
+// The factor spread_weighting applies to a sample with depth sigma `sigma` (metres), in (0, 1].
+double spread_weight(double sigma, double voxel);
 
 }  // namespace lineloc

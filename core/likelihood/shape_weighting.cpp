@@ -68,7 +68,10 @@ std::vector<float> apply_shape_weights(std::vector<ScanSample>& samples, const S
     const double half_trace = 0.5 * (cxx + cyy);
     const double det_term = std::sqrt(std::max(0.0, 0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy));
     const double thickness = std::sqrt(std::max(0.0, half_trace - det_term));
-    const double expected = o.wall_thickness + o.range_noise_per_m2 * s.range * s.range;
+    // The sample's own depth sigma when its points carry one (image path), else the range formula.
+    const double depth_noise =
+        s.range_sigma > 0 ? static_cast<double>(s.range_sigma) : o.range_noise_per_m2 * s.range * s.range;
+    const double expected = o.wall_thickness + depth_noise;
     const double excess = std::max(0.0, thickness - expected) / o.tolerance;
     factors[i] = static_cast<float>(std::exp(-0.5 * excess * excess));
   }

@@ -131,7 +131,7 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, Disparit
       const int c = std::min(p.u / window, ws.probability.cols - 1);
       building = ws.probability.at<float>(r, c);
     }
-    ws.out.push_back(ScanPoint{b.x(), b.y(), b.z(), building});
+    ws.out.push_back(ScanPoint{b.x(), b.y(), b.z(), building, p.range_sigma});
   }
   ws.times.reproject += clock() - t4;
   return ok_status();

@@ -100,5 +100,64 @@ TEST(ScanSamples, HeightBandVoxelsAndNoClassifier) {
   EXPECT_EQ(make_scan_samples(scan, o).samples.size(), 2u);
 }
 
+TEST(ScanSamples, CarryTheRmsRangeSigmaOfTheirPoints) {
+  OmniScan scan;
+  // Two points in one voxel with sigmas 0.3 and 0.4 m; one in another voxel without a sigma.
+  scan.points = {{8.0f, 0.0f, 2.0f, 1.0f, 0.3f}, {8.05f, 0.05f, 3.0f, 1.0f, 0.4f}, {-8.0f, 0.0f, 2.0f, 1.0f}};
+  const ScanSamples s = make_scan_samples(scan, ScanSampleOptions{});
+  ASSERT_EQ(s.samples.size(), 2u);
+  EXPECT_NEAR(s.samples[0].range_sigma, std::sqrt((0.09 + 0.16) / 2), 1e-6);
+  EXPECT_EQ(s.samples[1].range_sigma, 0.0f);  // unknown: the sensor model's range formula applies
+  // A voxel mixing points with and without a sigma does not pretend to know it.
+  scan.points.push_back({-8.05f, 0.05f, 3.0f, 1.0f, 0.5f});
+  EXPECT_EQ(make_scan_samples(scan, ScanSampleOptions{}).samples[1].range_sigma, 0.0f);
+}
+
+TEST(ScanSamples, SpreadWeightingScalesSmearedSamplesDown) {
+  EXPECT_DOUBLE_EQ(spread_weight(0.05, 0.25), 1.0);  // sharper than a voxel: full weight
+  EXPECT_NEAR(spread_weight(1.0, 0.25), 0.25 / std::sqrt(2 * M_PI), 1e-12);
+  OmniScan scan;
+  // A near sample with a 0.05 m sigma, a far one with 1 m, one without a sigma at 30 m (range formula).
+  scan.points = {
+      {6.0f, 0.0f, 2.0f, 0.8f, 0.05f}, {0.0f, 25.0f, 2.0f, 0.8f, 1.0f}, {-30.0f, 0.0f, 2.0f, 0.8f}};
+  ScanSampleOptions o;
+  const ScanSamples s = make_scan_samples(scan, o);
+  ASSERT_EQ(s.samples.size(), 3u);
+  EXPECT_NEAR(s.samples[0].weight, 0.8, 1e-6);
+  EXPECT_NEAR(s.samples[1].weight, 0.8 * spread_weight(1.0, o.voxel), 1e-6);
+  EXPECT_NEAR(s.samples[2].weight, 0.8 * spread_weight(o.shape.range_noise_per_m2 * 900.0, o.voxel), 1e-6);
+  EXPECT_NEAR(s.total_weight, s.samples[0].weight + s.samples[1].weight + s.samples[2].weight, 1e-6);
+  o.spread_weighting = false;
+  for (const ScanSample& x : make_scan_samples(scan, o).samples) EXPECT_NEAR(x.weight, 0.8, 1e-6);
+}
+
+TEST(FieldLikelihood, UsesTheSamplesOwnSigmaWhenItHasOne) {
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, 10.0, ""});
+  auto field = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(field.ok());
+  const FieldLikelihoodOptions o;
+  FieldLikelihood lik(*field, o);
+  ScanSample known{25.0f, 0.0f, 1.0f, 25.0f, 2.0f};
+  ScanSample unknown{25.0f, 0.0f, 1.0f, 25.0f, 0.0f};
+  EXPECT_DOUBLE_EQ(lik.sigma_for_sample(known), 2.0 + o.map_sigma);
+  EXPECT_DOUBLE_EQ(lik.sigma_for_sample(unknown), lik.sigma_for_range(25.0));
+  known.range_sigma = 0.01f;  // never narrower than min_sigma
+  EXPECT_DOUBLE_EQ(lik.sigma_for_sample(known), o.min_sigma + o.map_sigma);
+
+  // A sample 25 m ahead that lands 1.5 m short of the wall: with a 2 m depth sigma it costs far less than
+  // under the range formula of the 983 px pair (0.66 m); on the wall both score the same.
+  auto score_at = [&](float sigma, double y) {
+    ScanSamples one;
+    one.samples.push_back({25.0f, 0.0f, 1.0f, 25.0f, sigma});
+    one.total_weight = 1;
+    return lik.score(lik.prepare(one), Pose2{10.0, y, -M_PI / 2});
+  };
+  // Pose (10, y) facing -y puts the sample at (10, y - 25), in the street 1.5 m short of the wall y = 20
+  // for y = 46.5.
+  EXPECT_GT(score_at(2.0f, 46.5), score_at(0.0f, 46.5) + 0.5);
+  EXPECT_NEAR(score_at(2.0f, 45.0), score_at(0.0f, 45.0), 0.05);
+}
+
 }  // namespace
 }  // namespace lineloc

@@ -46,6 +46,32 @@ TEST(ShapeWeighting, AFarWallMayBeAsThickAsStereoErrorThere) {
   EXPECT_GT(mean / f.size(), 0.8);
 }
 
+TEST(ShapeWeighting, AWallAsThickAsItsOwnRangeSigmaIsKept) {
+  // A wall 6 m away whose points say their depth sigma is 0.5 m (a poorer matcher, a shorter focal length):
+  // twelve times the default range formula's 0.04 m. With the samples' own sigma the wall keeps its weight;
+  // with the formula it is taken for a blob.
+  std::mt19937 rng(5);
+  const double range = 6.0, sigma = 0.5;
+  std::normal_distribution<double> depth(0.0, sigma);
+  std::vector<ScanSample> known, unknown;
+  for (double t = -8; t <= 8; t += 0.1) {
+    ScanSample s = at(range + depth(rng), t);
+    unknown.push_back(s);
+    s.range_sigma = static_cast<float>(sigma);
+    known.push_back(s);
+  }
+  auto mean = [](const std::vector<float>& f) {
+    double m = 0;
+    for (float v : f) m += v;
+    return m / f.size();
+  };
+  const double kept = mean(apply_shape_weights(known, ShapeWeightOptions{}));
+  const double formula = mean(apply_shape_weights(unknown, ShapeWeightOptions{}));
+  EXPECT_GT(kept, 0.8);
+  EXPECT_LT(formula, 0.7);
+  EXPECT_GT(kept - formula, 0.15);
+}
+
 TEST(ShapeWeighting, IsolatedSamplesAndDisabledLeaveWeights) {
   std::vector<ScanSample> samples{at(5, 0), at(-5, 3), at(0, 9)};
   for (float v : apply_shape_weights(samples, ShapeWeightOptions{})) EXPECT_EQ(v, 1.0f);

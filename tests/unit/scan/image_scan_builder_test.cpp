@@ -97,9 +97,10 @@ TEST(ImageScanBuilder, PlaneAtFiveMetresLandsFiveMetresAhead) {
   EXPECT_GT(times.disparity, 0);
   EXPECT_GT(times.total(), times.disparity);
   // View 0 looks along +x, view 1 (pan 90 deg, left) along +y: split the points by direction.
-  std::vector<float> ahead, left;
+  std::vector<float> ahead, left, sigma;
   for (const ScanPoint& p : scan->points) {
     EXPECT_EQ(p.building, 1.0f);  // no classifier: every point counts
+    sigma.push_back(p.range_sigma);
     (p.x > std::abs(p.y) ? ahead : left).push_back(p.x > std::abs(p.y) ? p.x : p.y);
   }
   ASSERT_GT(ahead.size(), 1000u);
@@ -108,6 +109,9 @@ TEST(ImageScanBuilder, PlaneAtFiveMetresLandsFiveMetresAhead) {
   std::nth_element(left.begin(), left.begin() + left.size() / 2, left.end());
   EXPECT_NEAR(ahead[ahead.size() / 2], 5.05, 0.1);  // depth 5 m plus the camera's 0.05 m ahead of the axis
   EXPECT_NEAR(left[left.size() / 2], 5.05, 0.1);
+  // Each point carries its depth sigma Z^2 sigma_d / (f B) at the rectified f: 25 * 0.5 / (250 * 0.24).
+  std::nth_element(sigma.begin(), sigma.begin() + sigma.size() / 2, sigma.end());
+  EXPECT_NEAR(sigma[sigma.size() / 2], 25.0 * 0.5 / 60.0, 0.02);
 }
 
 TEST(ImageScanBuilder, SerialAndParallelRunsGiveTheSamePoints) {
