@@ -78,7 +78,8 @@ ScanSamples make_scan_samples(const OmniScan& scan, const ScanSampleOptions& o) 
     if (o.spread_weighting) {
       const double sigma = s.range_sigma > 0 ? static_cast<double>(s.range_sigma)
                                              : o.shape.range_noise_per_m2 * s.range * s.range;
-      s.weight = static_cast<float>(w * spread_weight(sigma, o.voxel));
+      s.spread = static_cast<float>(spread_weight(sigma, o.voxel));
+      s.weight = static_cast<float>(w) * s.spread;
     }
     all.push_back(s);
   }

@@ -46,6 +46,7 @@ struct ScanSample {
   // RMS depth sigma of the voxel's points (ScanPoint::range_sigma), metres; 0 when any point lacks one:
   // the sensor models then fall back to their range formula (point scans read from PLY files).
   float range_sigma = 0;
+  float spread = 1;  // the spread_weighting factor already in `weight` (1 when off)
 };
 
 struct ScanSamples {

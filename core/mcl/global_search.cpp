@@ -36,15 +36,20 @@ std::vector<Vec2> candidate_positions(const DistanceField& field, const SearchRe
 }
 
 // The search scores few samples, so it takes the most building-like ones: of the samples ranked by building
-// weight, the best third (at least max_samples), then an even stride over them in their original (angular)
-// order. Trees the classifier half-believes are what make a coarse search pick far places.
+// weight (building_like), the best third (at least max_samples), then an even stride over them in their
+// original (angular) order. Trees the classifier half-believes are what make a coarse search pick far places.
+// The building weight without the spread weighting: ranking by the spread-weighted one would keep only
+// the nearest walls, too few to tell places apart.
+float building_like(const ScanSample& s) { return s.weight / s.spread; }
+
 ScanSamples search_subset(const ScanSamples& in, int max_samples) {
   if (static_cast<int>(in.samples.size()) <= max_samples) return in;
   std::vector<size_t> order(in.samples.size());
   std::iota(order.begin(), order.end(), size_t{0});
   const size_t pool = std::max(static_cast<size_t>(max_samples), in.samples.size() / 3);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return in.samples[a].weight > in.samples[b].weight; });
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return building_like(in.samples[a]) > building_like(in.samples[b]);
+  });
   order.resize(pool);
   std::sort(order.begin(), order.end());
   ScanSamples out;

@@ -125,10 +125,14 @@ TEST(ScanSamples, SpreadWeightingScalesSmearedSamplesDown) {
   ASSERT_EQ(s.samples.size(), 3u);
   EXPECT_NEAR(s.samples[0].weight, 0.8, 1e-6);
   EXPECT_NEAR(s.samples[1].weight, 0.8 * spread_weight(1.0, o.voxel), 1e-6);
+  EXPECT_NEAR(s.samples[1].spread, spread_weight(1.0, o.voxel), 1e-6);  // kept apart for the global search
   EXPECT_NEAR(s.samples[2].weight, 0.8 * spread_weight(o.shape.range_noise_per_m2 * 900.0, o.voxel), 1e-6);
   EXPECT_NEAR(s.total_weight, s.samples[0].weight + s.samples[1].weight + s.samples[2].weight, 1e-6);
   o.spread_weighting = false;
-  for (const ScanSample& x : make_scan_samples(scan, o).samples) EXPECT_NEAR(x.weight, 0.8, 1e-6);
+  for (const ScanSample& x : make_scan_samples(scan, o).samples) {
+    EXPECT_NEAR(x.weight, 0.8, 1e-6);
+    EXPECT_EQ(x.spread, 1.0f);
+  }
 }
 
 TEST(FieldLikelihood, UsesTheSamplesOwnSigmaWhenItHasOne) {
