@@ -17,7 +17,10 @@ struct ReprojectionOptions {
   // anyway, farther ones carry metres of error (sigma grows with Z^2).
   double min_range = 2.0;
   double max_range = 40.0;
-  double sigma_disparity_px = 0.5;  // matching noise, for the per-point range sigma
+  // Matching noise, for the per-point range sigma. Measured on the rendered campus sessions at 640x480
+  // (SGBM_3WAY, block 5): the image path's building points against the true walls spread like 0.2-0.22 px
+  // between 10 and 30 m (`lineloc replay --write-scans`); 0.25 px, as the point simulator assumes.
+  double sigma_disparity_px = 0.25;
   // Every stride-th pixel in u and v: 2 keeps a point per 2x2 pixels, at 20 m still 4 cm apart, far below
   // the 0.1 m grid the localizer votes into, and a quarter of the points to move and score.
   int stride = 2;

@@ -109,9 +109,9 @@ TEST(ImageScanBuilder, PlaneAtFiveMetresLandsFiveMetresAhead) {
   std::nth_element(left.begin(), left.begin() + left.size() / 2, left.end());
   EXPECT_NEAR(ahead[ahead.size() / 2], 5.05, 0.1);  // depth 5 m plus the camera's 0.05 m ahead of the axis
   EXPECT_NEAR(left[left.size() / 2], 5.05, 0.1);
-  // Each point carries its depth sigma Z^2 sigma_d / (f B) at the rectified f: 25 * 0.5 / (250 * 0.24).
+  // Each point carries its depth sigma Z^2 sigma_d / (f B) at the rectified f: 25 * 0.25 / (250 * 0.24).
   std::nth_element(sigma.begin(), sigma.begin() + sigma.size() / 2, sigma.end());
-  EXPECT_NEAR(sigma[sigma.size() / 2], 25.0 * 0.5 / 60.0, 0.02);
+  EXPECT_NEAR(sigma[sigma.size() / 2], 25.0 * 0.25 / 60.0, 0.01);
 }
 
 TEST(ImageScanBuilder, SerialAndParallelRunsGiveTheSamePoints) {
