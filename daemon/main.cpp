@@ -10,6 +10,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "daemon/config/daemon_config.hpp"
@@ -276,5 +277,12 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : lineloc::daemon::kExitConfig;
   }
-  return lineloc::daemon::run(args);
+  const int rc = lineloc::daemon::run(args);
+  // Our threads are joined, the state saved and the socket removed; every object of run() is destroyed.
+  // What is left are the libraries' globals, among them OpenCV's TBB pool, whose workers may still be
+  // winding down: tearing those down under them crashed one CI run at exit (SIGSEGV after "stopped").
+  // A daemon that is done has nothing to gain from that teardown, so it ends here.
+  spdlog::shutdown();
+  std::fflush(nullptr);
+  std::_Exit(rc);
 }

@@ -83,12 +83,18 @@ def main():
     if not samples:
         print("soak: no STATUS answered before the daemon exited", file=sys.stderr)
         return 2
-    tenth = max(1, (a.scans - a.warmup) // 10)
+    # The end is the last scan count seen: at full speed the daemon may finish the last scans and exit
+    # between two samples.
+    seen = samples[-1][1]
+    if seen < a.warmup + 2 * max(1, (a.scans - a.warmup) // 10):
+        print(f"soak: the daemon exited after {seen} of {a.scans} scans seen; too few to judge", file=sys.stderr)
+        return 2
+    tenth = max(1, (seen - a.warmup) // 10)
     early = [r for _, n, r in samples if a.warmup <= n < a.warmup + tenth]
-    late = [r for _, n, r in samples if n >= a.scans - tenth]
+    late = [r for _, n, r in samples if n >= seen - tenth]
     if not early or not late:
         print(f"soak: too few samples to compare (after warm-up {len(early)}, at the end {len(late)}; "
-              f"last scan count {samples[-1][1]} of {a.scans})", file=sys.stderr)
+              f"last scan count {seen} of {a.scans})", file=sys.stderr)
         return 2
     base, end = statistics.median(early), statistics.median(late)
     peak = max(r for _, n, r in samples if n >= a.warmup)
