@@ -53,9 +53,10 @@ foreach(script ${INTEGRATION_TEST_SCRIPTS})
   set_tests_properties(integration.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
 if(TEST integration.replay_soak)
-  # The suite's soak is a guard (2 loops of a 50-scan session); the 1000-scan acceptance run is
+  # The suite's soak is a guard (3 loops of a 50-scan session: the first after the warm-up against the
+  # last); the 1000-scan acceptance run is
   # `bash tests/integration/replay_soak.sh build/linelocd build/lineloc .` (BENCHMARKS.md).
-  set_tests_properties(integration.replay_soak PROPERTIES ENVIRONMENT "SCANS=100")
+  set_tests_properties(integration.replay_soak PROPERTIES ENVIRONMENT "SCANS=150")
 endif()
 foreach(real_time integration.sim_route integration.sim_faults)
   if(TEST ${real_time})

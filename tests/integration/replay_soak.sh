@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Issue 5, acceptance 6: the soak. The replay profile plays a simulated session LOOPS times as fast as the
 # localizer takes it (speed 0) until SCANS scans are localized; tests/integration/soak_monitor.py samples the
-# daemon's RSS from /proc and its scan count over the socket, and fails on RSS growth > 5% after warm-up. At
+# daemon's RSS from /proc and its scan count over the socket, and fails on RSS growth > 5% from the first loop after
+# the warm-up to the last. At
 # the exit the daemon logs its totals: every odometry increment played must have been applied and none lost,
 # every scan localized, none abandoned.
 # Usage: replay_soak.sh LINELOCD LINELOC SOURCE_DIR   (env: SCANS, default 1000; SESSION_SCANS, default 50;
@@ -40,7 +41,7 @@ for _ in $(seq 1 300); do
 done
 monitor=0
 python3 "$src/tests/integration/soak_monitor.py" "$pid" "$work/l.sock" --scans "$scans" \
-  --warmup $((scans / 10)) --csv "$work/rss.csv" || monitor=$?
+  --warmup $((scans / 10)) --loop-scans "$per" --csv "$work/rss.csv" || monitor=$?
 rc=0
 wait "$pid" || rc=$?
 pid=""

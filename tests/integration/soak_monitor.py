@@ -3,8 +3,8 @@
 
 Every PERIOD seconds it reads the daemon's resident set size from /proc/PID/status (VmRSS, measured from
 outside, so the daemon cannot misreport it) and its scan count from a STATUS request on the socket, until the
-process exits. Then: RSS growth after warm-up = the median RSS over the last tenth of the scans against the
-median over the tenth that follows the warm-up (the first WARMUP scans: maps, caches and pools filling up);
+process exits. Then: RSS growth after warm-up = the median RSS over the last loop of the replayed session
+against the median over the first loop that starts after the warm-up (maps, caches and pools filling up);
 the maximum is reported beside it. Prints the samples' table to --csv for a plot.
 Exit 0 when the growth is within --max-growth, 1 otherwise (2: the run could not be watched)."""
 import argparse
@@ -54,6 +54,7 @@ def main():
     ap.add_argument("socket")
     ap.add_argument("--scans", type=int, required=True, help="scans the run will localize")
     ap.add_argument("--warmup", type=int, default=100, help="scans before RSS is compared (default 100)")
+    ap.add_argument("--loop-scans", type=int, required=True, help="scans per loop of the replayed session")
     ap.add_argument("--period", type=float, default=0.5)
     ap.add_argument("--max-growth", type=float, default=0.05)
     ap.add_argument("--csv", help="write t_s,scans,rss_kb here")
@@ -83,26 +84,32 @@ def main():
     if not samples:
         print("soak: no STATUS answered before the daemon exited", file=sys.stderr)
         return 2
-    # The end is the last scan count seen: at full speed the daemon may finish the last scans and exit
-    # between two samples.
+    # Loops against loops: the session is played over and over, and RSS rises and falls within a loop (a
+    # whole-map recovery search's temporaries at the same scans each time), so the first loop after the
+    # warm-up is compared with the last one, each by its median, which see the same phases.
     seen = samples[-1][1]
-    if seen < a.warmup + 2 * max(1, (a.scans - a.warmup) // 10):
-        print(f"soak: the daemon exited after {seen} of {a.scans} scans seen; too few to judge", file=sys.stderr)
+    loop_of = lambda n: n // a.loop_scans
+    first = -(-a.warmup // a.loop_scans)  # the first loop that starts after the warm-up
+    last = loop_of(seen)
+    if last <= first:
+        print(f"soak: too few loops after the warm-up to judge (last scan count {seen} of {a.scans}, "
+              f"{a.loop_scans} per loop, warm-up {a.warmup})", file=sys.stderr)
         return 2
-    tenth = max(1, (seen - a.warmup) // 10)
-    early = [r for _, n, r in samples if a.warmup <= n < a.warmup + tenth]
-    late = [r for _, n, r in samples if n >= seen - tenth]
-    if not early or not late:
-        print(f"soak: too few samples to compare (after warm-up {len(early)}, at the end {len(late)}; "
-              f"last scan count {seen} of {a.scans})", file=sys.stderr)
+    early = [r for _, n, r in samples if loop_of(n) == first]
+    late = [r for _, n, r in samples if loop_of(n) == last]
+    if len(late) < 3:  # the daemon may have exited early in its last loop: take the one before
+        last -= 1
+        late = [r for _, n, r in samples if loop_of(n) == last]
+    if last <= first or not early or not late:
+        print(f"soak: too few samples to compare loops {first} and {last}", file=sys.stderr)
         return 2
     base, end = statistics.median(early), statistics.median(late)
     peak = max(r for _, n, r in samples if n >= a.warmup)
     growth = (end - base) / base
-    print(f"soak: RSS after warm-up ({a.warmup} scans) {base / 1024:.1f} MiB, over the last {tenth} scans "
-          f"{end / 1024:.1f} MiB: growth {100 * growth:+.2f}% (limit {100 * a.max_growth:.0f}%); peak "
-          f"{peak / 1024:.1f} MiB ({100 * (peak - base) / base:+.2f}%); {len(samples)} samples over "
-          f"{samples[-1][0]:.0f} s")
+    print(f"soak: RSS median over loop {first} (scans {first * a.loop_scans}-{(first + 1) * a.loop_scans - 1}) "
+          f"{base / 1024:.1f} MiB, over loop {last} {end / 1024:.1f} MiB: growth {100 * growth:+.2f}% (limit "
+          f"{100 * a.max_growth:.0f}%); peak {peak / 1024:.1f} MiB ({100 * (peak - base) / base:+.2f}%); "
+          f"{len(samples)} samples over {samples[-1][0]:.0f} s")
     return 0 if growth <= a.max_growth else 1
 
 
