@@ -44,5 +44,6 @@ realtime:
     pantilt: {priority: 30}
     camera: {priority: 30}
     pose: {priority: 20}
+    server: {priority: 15}          # carries each POSE to the clients
 logging:
   level: info

@@ -33,6 +33,14 @@ server:
 state:
   dir: /var/lib/lineloc
   period: 1.0
+# The path a CAN frame takes to a client's POSE runs SCHED_FIFO (when the kernel allows; otherwise a note in
+# STATUS), so the simulated camera's renders and the stereo that share the two cores cannot delay it. The
+# camera, pan-tilt and stereo threads stay SCHED_OTHER here: rendering a view is seconds of CPU.
+realtime:
+  threads:
+    odometry: {priority: 40}
+    pose: {priority: 20}
+    server: {priority: 15}
 logging:
   level: info
 sim:
