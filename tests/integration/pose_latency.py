@@ -4,18 +4,17 @@ Each `source: "odom"` POSE carries in t_mono the CLOCK_MONOTONIC time the odomet
 frame it integrates; the latency is this client's CLOCK_MONOTONIC at the line's arrival minus t_mono (the bus
 simulator hands the frame to the kernel a few microseconds before that receipt). Prints the distribution over
 --duration seconds; exit 1 when p99 exceeds --p99-ms (2.0), 2 when there is no server or no odom POSE.
-The client asks for SCHED_FIFO (--client-priority, default 10) as a consumer that needs low latency would, so
-that what it measures is the daemon's path rather than how long a busy machine keeps a reader waiting; when
-the kernel refuses, it says so and measures as SCHED_OTHER. Standard library only.
+The client asks for SCHED_FIFO (--client-priority, default 10; see client_priority.py). Standard library only.
 
     python3 tests/integration/pose_latency.py SOCKET [--duration 20] [--p99-ms 2] [--client-priority 10]
 """
 import argparse
 import json
-import os
 import socket
 import sys
 import time
+
+import client_priority
 
 
 def main():
@@ -23,15 +22,9 @@ def main():
     ap.add_argument("socket")
     ap.add_argument("--duration", type=float, default=20.0)
     ap.add_argument("--p99-ms", type=float, default=2.0)
-    ap.add_argument("--client-priority", type=int, default=10, help="SCHED_FIFO priority of this client; 0: none")
+    client_priority.add_argument(ap)
     a = ap.parse_args()
-    sched = "SCHED_OTHER"
-    if a.client_priority > 0:
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(a.client_priority))
-            sched = f"SCHED_FIFO {a.client_priority}"
-        except OSError as e:
-            sched = f"SCHED_OTHER (SCHED_FIFO {a.client_priority} refused: {e.strerror})"
+    sched = client_priority.apply(a.client_priority)
     try:
         s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         s.connect(a.socket)

@@ -8,7 +8,7 @@ delay is the localization's; the fan-out spread between clients is printed for e
 Prints the delay distribution (median, p99, max), per-client gaps in seq, and whether the slow client was
 dropped. Exit 0 when no POSE to a reading client was delayed more than --max-extra-ms (10) beyond the
 median, none was missed, and the slow client was dropped; 1 otherwise; 2 on bad arguments or no server.
-Standard library only.
+The clients ask for SCHED_FIFO (--client-priority, default 10; see client_priority.py). Standard library only.
 
     python3 tests/integration/socket_limits.py /run/lineloc/lineloc.sock [--duration 20]
 """
@@ -20,6 +20,8 @@ import socket
 import statistics
 import sys
 import time
+
+import client_priority
 
 MAX_CLIENTS = 64
 
@@ -53,7 +55,9 @@ def main():
     parser.add_argument("--warm-up", type=float, default=1.0,
                         help="seconds at the start whose POSE delays are not counted (still checked for gaps)")
     parser.add_argument("--max-extra-ms", type=float, default=10.0, help="allowed delay beyond the median")
+    client_priority.add_argument(parser)
     args = parser.parse_args()
+    print(f"socket_limits: client {client_priority.apply(args.client_priority)}")
     failures = []
 
     def connect():
@@ -71,7 +75,9 @@ def main():
     for i, (s, b) in enumerate(zip(clients, buffers)):
         first = read_line(s, b, 10)
         if not first or first.get("class") != "VERSION":
-            failures.append(f"client {i}: first line is not VERSION: {first}")
+            print(f"socket_limits: client {i + 1} of {MAX_CLIENTS} got {first} instead of VERSION; the test "
+                  f"needs all {MAX_CLIENTS} client slots of a server nobody else is connected to", file=sys.stderr)
+            return 1
         s.sendall(b'{"cmd":"watch","enable":true}\n')
 
     # The 65th: ERROR, then EOF.
