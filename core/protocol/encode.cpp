@@ -1,6 +1,7 @@
 // Encoding of protocol v1 lines. ordered_json keeps the field order of DESIGN.md §5 (plain json sorts keys).
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <type_traits>
 
 #include "core/protocol/codec.hpp"
@@ -66,6 +67,15 @@ Ordered server_json(const ServerCounters& s) {
   return j;
 }
 
+// Wire precision of PARTICLES: a 10000-sample line stays well under 1 MB.
+double rounded(double value, double step) { return std::round(value / step) * step; }
+
+Ordered rounded_array(const std::vector<double>& values, double step) {
+  Ordered a = Ordered::array();
+  for (const double v : values) a.push_back(step > 0 ? rounded(v, step) : v);
+  return a;
+}
+
 }  // namespace
 
 const char* to_string(PoseSource source) { return source == PoseSource::kOdom ? "odom" : "scan"; }
@@ -126,6 +136,34 @@ std::string encode(const ErrorMessage& m) {
   return line(j);
 }
 
+std::string encode(const ParticlesMessage& m) {
+  Ordered j;
+  j["class"] = "PARTICLES";
+  j["t"] = m.t;
+  j["t_mono"] = m.t_mono;
+  j["scan"] = m.scan;
+  j["total"] = m.total;
+  j["x"] = rounded_array(m.x, 1e-3);
+  j["y"] = rounded_array(m.y, 1e-3);
+  j["theta"] = rounded_array(m.theta, 1e-4);
+  j["w"] = rounded_array(m.w, 0);
+  return line(j);
+}
+
+std::string encode(const GridMessage& m) {
+  Ordered j;
+  j["class"] = "GRID";
+  j["t"] = m.t;
+  j["scan"] = m.scan;
+  j["pose"] = {{"x", m.x}, {"y", m.y}, {"theta", m.theta}};
+  j["cell"] = m.cell;
+  j["width"] = m.width;
+  j["height"] = m.height;
+  j["origin"] = {m.origin_x, m.origin_y};
+  j["png"] = m.png_base64;
+  return line(j);
+}
+
 std::string encode_request(const Request& request) {
   Ordered j;
   std::visit(
@@ -134,6 +172,8 @@ std::string encode_request(const Request& request) {
         if constexpr (std::is_same_v<T, WatchRequest>) {
           j["cmd"] = "watch";
           j["enable"] = r.enable;
+          if (r.particles > 0) j["particles"] = r.particles;  // v1.0 requests stay byte-identical
+          if (r.grid) j["grid"] = true;
         } else if constexpr (std::is_same_v<T, PollRequest>) {
           j["cmd"] = "poll";
         } else if constexpr (std::is_same_v<T, StatusRequest>) {

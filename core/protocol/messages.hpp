@@ -1,5 +1,6 @@
 // The typed messages of socket protocol v1 (DESIGN.md §5): what the daemon publishes (VERSION, POSE,
-// STATUS, ERROR) and what clients ask for (watch, poll, status, set_pose, global). Plain data shared by the
+// STATUS, ERROR; since v1.1 also PARTICLES and GRID) and what clients ask for (watch, poll, status, set_pose,
+// global). Plain data shared by the
 // daemon and its clients; the JSON-lines codec that turns them into bytes and back is
 // core/protocol/codec.hpp. Angles are radians here; the wire carries them as the protocol says.
 #pragma once
@@ -14,7 +15,8 @@
 namespace lineloc::protocol {
 
 inline constexpr int kProtoMajor = 1;
-inline constexpr int kProtoMinor = 0;
+inline constexpr int kProtoMinor = 1;                 // 1.1: PARTICLES and GRID, watch "particles" and "grid"
+inline constexpr int kMaxWatchParticles = 10000;      // the largest "particles" a watch may ask for
 inline constexpr std::size_t kMaxRequestLine = 4096;  // bytes, without the '\n'
 inline constexpr int kMaxClients = 64;
 
@@ -103,9 +105,37 @@ struct ErrorMessage {
   std::string message;
 };
 
+// v1.1: at most the asked-for number of representative samples of the posterior after a scan's correction
+// (or after set_pose/global, then usually empty: the filter is placed at the next scan). x, y, theta and w
+// have the same length; w sums to 1 over the samples sent. The wire rounds x, y to 1 mm and theta to 1e-4
+// rad.
+struct ParticlesMessage {
+  double t = 0;       // unix seconds of the scan
+  double t_mono = 0;  // CLOCK_MONOTONIC seconds of the same instant
+  uint64_t scan = 0;  // scans localized so far (the one these particles are after)
+  int total = 0;      // particles in the filter
+  std::vector<double> x, y, theta, w;
+};
+
+// v1.1: the last scan's local grid (robot frame) as an 8-bit grayscale PNG, at most 256 x 256. Pixel (col,
+// row) covers the robot-frame point (origin_x + (col + 0.5) * cell, origin_y - (row + 0.5) * cell): columns
+// go +x, rows go -y, so at theta = 0 the image reads like the map. Value 0..255 = smoothed vote / its
+// maximum.
+struct GridMessage {
+  double t = 0;
+  uint64_t scan = 0;
+  double x = 0, y = 0, theta = 0;  // the posterior mean after that scan ("pose")
+  double cell = 0;                 // metres per pixel
+  int width = 0, height = 0;
+  double origin_x = 0, origin_y = 0;  // robot-frame (x, y) of the image's top-left corner
+  std::string png_base64;
+};
+
 // Requests.
 struct WatchRequest {
   bool enable = true;
+  int particles = 0;  // v1.1: send PARTICLES with at most this many samples (0: none), 0..kMaxWatchParticles
+  bool grid = false;  // v1.1: send GRID after each scan
 };
 struct PollRequest {};
 struct StatusRequest {};

@@ -1,6 +1,6 @@
 // parse_request: one request line -> a typed Request, or an ERROR text naming what is wrong and what was
-// expected. Unknown extra keys are ignored ON PURPOSE (DESIGN.md §5 is v1.0; a v1.1 client that adds an
-// optional field must keep working with this server), so only the keys below are checked.
+// expected. Unknown extra keys are ignored ON PURPOSE (a v1.2 client that adds an optional field must keep
+// working with this server), so only the keys below are checked.
 #include <string>
 
 #include "core/protocol/codec.hpp"
@@ -16,7 +16,23 @@ constexpr const char* kCommands = "watch, poll, status, set_pose, global";
 Result<Request> parse_watch(const Json& j) {
   auto enable = detail::optional_bool(j, "enable", "watch");
   if (!enable) return enable.error();
-  return Request{WatchRequest{enable->value_or(true)}};
+  auto grid = detail::optional_bool(j, "grid", "watch");
+  if (!grid) return grid.error();
+  WatchRequest r;
+  r.enable = enable->value_or(true);
+  r.grid = grid->value_or(false);
+  const auto particles = j.find("particles");
+  if (particles != j.end() && !particles->is_null()) {
+    const std::string range = "an integer 0.." + std::to_string(kMaxWatchParticles);
+    if (!particles->is_number_integer())
+      return Error{"watch: \"particles\" must be " + range + ", got " + detail::describe(*particles)};
+    if (particles->is_number_unsigned() ? particles->get<uint64_t>() > kMaxWatchParticles
+                                        : particles->get<int64_t>() < 0) {
+      return Error{"watch: \"particles\" must be " + range + ", got " + particles->dump()};
+    }
+    r.particles = particles->get<int>();
+  }
+  return Request{r};
 }
 
 Result<Request> parse_set_pose(const Json& j) {

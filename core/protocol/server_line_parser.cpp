@@ -1,7 +1,9 @@
 // parse_server_line: what a client makes of one line from linelocd. Required fields of each class are
 // checked; unknown extra keys are ignored (a newer v1.x server may add fields) and STATUS fields a server
 // leaves out keep their defaults.
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/protocol/codec.hpp"
 #include "core/protocol/json_fields.hpp"
@@ -180,6 +182,89 @@ Result<ServerMessage> parse_status(const Json& j) {
   return ServerMessage{m};
 }
 
+// A required array of finite numbers.
+Status number_array(const Json& j, const char* key, std::string_view where, std::vector<double>& out) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_array())
+    return Error{std::string(where) + ": \"" + key + "\" must be an array of numbers"};
+  out.reserve(it->size());
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const Json& v = (*it)[i];
+    if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      return Error{std::string(where) + ": \"" + key + "\"[" + std::to_string(i) +
+                   "] must be a finite number, got " + detail::describe(v)};
+    }
+    out.push_back(v.get<double>());
+  }
+  return ok_status();
+}
+
+Result<ServerMessage> parse_particles(const Json& j) {
+  ParticlesMessage m;
+  auto t = detail::required_number(j, "t", "PARTICLES");
+  if (!t) return t.error();
+  auto t_mono = detail::required_number(j, "t_mono", "PARTICLES");
+  if (!t_mono) return t_mono.error();
+  auto scan = detail::required_count(j, "scan", "PARTICLES");
+  if (!scan) return scan.error();
+  auto total = detail::required_count(j, "total", "PARTICLES");
+  if (!total) return total.error();
+  m.t = *t;
+  m.t_mono = *t_mono;
+  m.scan = *scan;
+  m.total = static_cast<int>(*total);
+  if (Status s = number_array(j, "x", "PARTICLES", m.x); !s) return s.error();
+  if (Status s = number_array(j, "y", "PARTICLES", m.y); !s) return s.error();
+  if (Status s = number_array(j, "theta", "PARTICLES", m.theta); !s) return s.error();
+  if (Status s = number_array(j, "w", "PARTICLES", m.w); !s) return s.error();
+  if (m.y.size() != m.x.size() || m.theta.size() != m.x.size() || m.w.size() != m.x.size()) {
+    return Error{"PARTICLES: \"x\", \"y\", \"theta\" and \"w\" must have the same length (" +
+                 std::to_string(m.x.size()) + ", " + std::to_string(m.y.size()) + ", " +
+                 std::to_string(m.theta.size()) + ", " + std::to_string(m.w.size()) + ")"};
+  }
+  return ServerMessage{std::move(m)};
+}
+
+Result<ServerMessage> parse_grid(const Json& j) {
+  GridMessage m;
+  auto t = detail::required_number(j, "t", "GRID");
+  if (!t) return t.error();
+  auto scan = detail::required_count(j, "scan", "GRID");
+  if (!scan) return scan.error();
+  const auto pose = j.find("pose");
+  if (pose == j.end() || !pose->is_object()) return Error{"GRID: \"pose\" must be an object {x, y, theta}"};
+  auto x = detail::required_number(*pose, "x", "GRID pose");
+  if (!x) return x.error();
+  auto y = detail::required_number(*pose, "y", "GRID pose");
+  if (!y) return y.error();
+  auto theta = detail::required_number(*pose, "theta", "GRID pose");
+  if (!theta) return theta.error();
+  auto cell = detail::required_number(j, "cell", "GRID");
+  if (!cell) return cell.error();
+  if (!(*cell > 0)) return Error{"GRID: \"cell\" must be > 0 (metres)"};
+  auto width = detail::required_count(j, "width", "GRID");
+  if (!width) return width.error();
+  auto height = detail::required_count(j, "height", "GRID");
+  if (!height) return height.error();
+  std::vector<double> origin;
+  if (Status s = number_array(j, "origin", "GRID", origin); !s) return s.error();
+  if (origin.size() != 2) return Error{"GRID: \"origin\" must be [x, y]"};
+  auto png = detail::required_string(j, "png", "GRID");
+  if (!png) return png.error();
+  m.t = *t;
+  m.scan = *scan;
+  m.x = *x;
+  m.y = *y;
+  m.theta = *theta;
+  m.cell = *cell;
+  m.width = static_cast<int>(*width);
+  m.height = static_cast<int>(*height);
+  m.origin_x = origin[0];
+  m.origin_y = origin[1];
+  m.png_base64 = std::move(*png);
+  return ServerMessage{std::move(m)};
+}
+
 }  // namespace
 
 Result<ServerMessage> parse_server_line(std::string_view line) {
@@ -193,6 +278,8 @@ Result<ServerMessage> parse_server_line(std::string_view line) {
   if (*cls == "VERSION") return parse_version(j);
   if (*cls == "POSE") return parse_pose(j);
   if (*cls == "STATUS") return parse_status(j);
+  if (*cls == "PARTICLES") return parse_particles(j);
+  if (*cls == "GRID") return parse_grid(j);
   if (*cls == "ERROR") {
     auto message = detail::required_string(j, "message", "ERROR");
     if (!message) return message.error();

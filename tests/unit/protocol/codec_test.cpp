@@ -10,7 +10,7 @@ namespace {
 
 TEST(Encode, VersionIsOneLineInTheDesignOrder) {
   EXPECT_EQ(encode(VersionMessage{"0.1.0"}),
-            "{\"class\":\"VERSION\",\"release\":\"0.1.0\",\"proto_major\":1,\"proto_minor\":0}\n");
+            "{\"class\":\"VERSION\",\"release\":\"0.1.0\",\"proto_major\":1,\"proto_minor\":1}\n");
 }
 
 TEST(Encode, PoseFieldsInTheDesignOrder) {

@@ -140,5 +140,50 @@ TEST(ParseRequest, EncodeRequestRoundTrips) {
   EXPECT_EQ(encode_request(GlobalRequest{}), "{\"cmd\":\"global\"}\n");
 }
 
+// v1.1: watch "particles" and "grid".
+TEST(ParseRequest, WatchParticlesAndGrid) {
+  auto plain = parse_request(R"({"cmd":"watch","enable":true})");
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(std::get<WatchRequest>(*plain).particles, 0);
+  EXPECT_FALSE(std::get<WatchRequest>(*plain).grid);
+  auto both = parse_request(R"({"cmd":"watch","enable":true,"particles":2000,"grid":true})");
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  EXPECT_EQ(std::get<WatchRequest>(*both).particles, 2000);
+  EXPECT_TRUE(std::get<WatchRequest>(*both).grid);
+  auto limits = parse_request(R"({"cmd":"watch","particles":10000,"grid":false})");
+  ASSERT_TRUE(limits.ok()) << limits.error().message;
+  EXPECT_EQ(std::get<WatchRequest>(*limits).particles, 10000);
+  auto zero = parse_request(R"({"cmd":"watch","particles":0})");
+  ASSERT_TRUE(zero.ok());
+  EXPECT_EQ(std::get<WatchRequest>(*zero).particles, 0);
+}
+
+TEST(ParseRequest, WatchBadParticlesOrGridNamesTheField) {
+  const std::string range = "watch: \"particles\" must be an integer 0..10000, got ";
+  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":10001})"), range + "10001");
+  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":-1})"), range + "-1");
+  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":99999999999999999999})").find(range), 0u);
+  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":2.5})"), range + "number 2.5");
+  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":"100"})"), range + "string \"100\"");
+  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":true})"), range + "boolean true");
+  EXPECT_NE(
+      error_of(R"({"cmd":"watch","grid":1})").find("watch: \"grid\" must be true or false, got number 1"),
+      std::string::npos);
+  EXPECT_NE(error_of(R"({"cmd":"watch","grid":"yes"})").find("\"grid\""), std::string::npos);
+}
+
+TEST(EncodeRequest, WatchV11FieldsOnlyWhenAsked) {
+  EXPECT_EQ(encode_request(WatchRequest{}), "{\"cmd\":\"watch\",\"enable\":true}\n");
+  WatchRequest w;
+  w.particles = 500;
+  w.grid = true;
+  const std::string line = encode_request(w);
+  EXPECT_EQ(line, "{\"cmd\":\"watch\",\"enable\":true,\"particles\":500,\"grid\":true}\n");
+  auto back = parse_request(line.substr(0, line.size() - 1));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(std::get<WatchRequest>(*back).particles, 500);
+  EXPECT_TRUE(std::get<WatchRequest>(*back).grid);
+}
+
 }  // namespace
 }  // namespace lineloc::protocol
