@@ -30,6 +30,7 @@
 #include "daemon/pipeline/pipeline_messages.hpp"
 #include "daemon/pipeline/rate_meter.hpp"
 #include "daemon/pipeline/seqlock.hpp"
+#include "daemon/server/live_view.hpp"
 #include "daemon/server/pose_service.hpp"
 #include "drivers/can_odometry/tick_integrator.hpp"
 
@@ -87,6 +88,9 @@ class Linelocd final : public PoseService {
   Status start(std::function<bool(const protocol::PoseMessage&)> publish, std::function<void(ThreadId)> beat,
                RealtimeReport* realtime = nullptr,
                std::optional<std::filesystem::path> record = std::nullopt);
+  // Main thread, before start(): where the localization thread hands its protocol v1.1 live view (PARTICLES,
+  // GRID) after each scan and re-initialisation, when a watcher asked for it. Must outlive the threads.
+  void set_live_sink(LiveViewSink* sink) { live_sink_ = sink; }
   // Any thread: ask every thread to finish. stop() (main thread) joins them.
   void request_stop() { stop_.store(true, std::memory_order_release); }
   void stop();
@@ -128,6 +132,9 @@ class Linelocd final : public PoseService {
   void pose_thread();
   void replay_thread();
   void spawn(ThreadId id, void (Linelocd::*body)());
+  // Localization thread: samples the particles and renders the local grid of `scan` (none after a reset) for
+  // the live view, only as far as a watcher asked (nothing at all when none did).
+  void publish_live_view(const OmniScan* scan, const PoseUpdate& update);
   const RealtimeOptions& realtime_options(ThreadId id) const;
   void beat(ThreadId id) const {
     if (beat_) beat_(id);
@@ -157,6 +164,7 @@ class Linelocd final : public PoseService {
   SeqLock<protocol::PoseMessage> latest_;
   SeqLock<MotionState> motion_;
   std::function<bool(const protocol::PoseMessage&)> publish_;
+  LiveViewSink* live_sink_ = nullptr;
   std::function<void(ThreadId)> beat_;
   RealtimeReport* realtime_ = nullptr;
   std::atomic<int> running_threads_{0};

@@ -182,6 +182,7 @@ int run(const Args& args) {
   });
 
   PoseServer* srv = server->get();
+  (*daemon)->set_live_sink(srv);  // protocol v1.1 PARTICLES and GRID
   Status started =
       (*daemon)->start([srv](const protocol::PoseMessage& m) { return srv->publish(m); },
                        [&beats](ThreadId id) { beats[static_cast<int>(id)].beat(drivers::monotonic_ns()); },

@@ -15,7 +15,7 @@ namespace lineloc::daemon {
 namespace {
 
 // Fixed epoll tags; clients get ids from 16 up (never reused, so a stale event cannot reach a new client).
-constexpr uint64_t kListenTag = 1, kPoseTag = 2, kStopTag = 3;
+constexpr uint64_t kListenTag = 1, kPoseTag = 2, kStopTag = 3, kLiveTag = 4;
 constexpr std::size_t kReadChunk = 64 * 1024;
 constexpr std::size_t kReadBudget = 256 * 1024;  // per client per wake-up, so one flood cannot starve others
 constexpr int kAcceptBudget = 64;
@@ -51,9 +51,12 @@ PoseServer::PoseServer(ServerOptions options, PoseService& service, ListenSocket
       service_(service),
       listen_(std::move(listen)),
       read_buffer_(kReadChunk),
-      poses_(options_.publish_queue_capacity) {}
+      poses_(options_.publish_queue_capacity),
+      live_(options_.live_queue_capacity) {}
 
 PoseServer::~PoseServer() {
+  LiveSnapshot* snapshot = nullptr;
+  while (live_.pop(snapshot)) delete snapshot;
   connections_.clear();
   remove_socket_file(listen_);
 }
@@ -63,9 +66,12 @@ Status PoseServer::open_wakeups() {
   if (!epoll_.valid()) return Error{"epoll_create1: " + errno_text()};
   pose_wake_.reset(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC));
   stop_wake_.reset(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC));
-  if (!pose_wake_.valid() || !stop_wake_.valid()) return Error{"eventfd: " + errno_text()};
+  live_wake_.reset(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC));
+  if (!pose_wake_.valid() || !stop_wake_.valid() || !live_wake_.valid())
+    return Error{"eventfd: " + errno_text()};
   if (Status s = add_to_epoll(epoll_.get(), listen_.fd.get(), EPOLLIN, kListenTag); !s) return s;
   if (Status s = add_to_epoll(epoll_.get(), pose_wake_.get(), EPOLLIN, kPoseTag); !s) return s;
+  if (Status s = add_to_epoll(epoll_.get(), live_wake_.get(), EPOLLIN, kLiveTag); !s) return s;
   return add_to_epoll(epoll_.get(), stop_wake_.get(), EPOLLIN, kStopTag);
 }
 
@@ -92,6 +98,18 @@ bool PoseServer::publish(const protocol::PoseMessage& pose) {
   return true;
 }
 
+LiveDemand PoseServer::live_demand() const {
+  return {demand_particles_.load(std::memory_order_relaxed), demand_grid_.load(std::memory_order_relaxed)};
+}
+
+bool PoseServer::publish_live(std::unique_ptr<LiveSnapshot> snapshot) {
+  if (!snapshot || !live_.push(snapshot.get())) return false;
+  snapshot.release();  // the queue owns it now
+  const uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = ::write(live_wake_.get(), &one, sizeof one);
+  return true;
+}
+
 protocol::ServerCounters PoseServer::counters() const {
   protocol::ServerCounters c;
   c.accepted = accepted_.load(std::memory_order_relaxed);
@@ -111,6 +129,8 @@ Status PoseServer::run() {
     const auto now = Clock::now();
     if (now >= next_tick) {
       if (options_.on_tick) options_.on_tick();
+      for (auto& [id, client] : connections_) send_live(*client, now);  // rate-limited PARTICLES now due
+      close_or_update_all();
       if (listen_paused_) {
         epoll_event ev{};
         ev.events = EPOLLIN;
@@ -125,13 +145,21 @@ Status PoseServer::run() {
       if (errno == EINTR) continue;
       return Error{"socket server: epoll_wait: " + errno_text()};
     }
+    // POSE first: a batch that also holds a live snapshot or client input never delays the fan-out.
     for (int i = 0; i < n; ++i) {
-      const uint64_t tag = events[i].data.u64;
-      if (tag == kStopTag) {
-        drain_eventfd(stop_wake_.get());
-      } else if (tag == kPoseTag) {
+      if (events[i].data.u64 == kPoseTag) {
         drain_eventfd(pose_wake_.get());
         fan_out_poses();
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      const uint64_t tag = events[i].data.u64;
+      if (tag == kPoseTag) continue;
+      if (tag == kStopTag) {
+        drain_eventfd(stop_wake_.get());
+      } else if (tag == kLiveTag) {
+        drain_eventfd(live_wake_.get());
+        take_live_snapshots();
       } else if (tag == kListenTag) {
         accept_clients();
       } else {
@@ -189,6 +217,7 @@ void PoseServer::handle_client(uint64_t id, uint32_t events) {
     return;
   }
   if ((events & EPOLLOUT) && client.flush() == ClientConnection::SendResult::kFailed) client.closing = true;
+  if ((events & EPOLLOUT) && !client.closing) send_live(client, std::chrono::steady_clock::now());
   if ((events & (EPOLLIN | EPOLLRDHUP)) && !client.input_closed && !client.closing) read_requests(client);
   // A client that shut down its side is done once its replies are out, unless it is watching: `printf
   // '{"cmd":"watch"}\n' | socat - UNIX:...` must keep streaming.
@@ -244,6 +273,11 @@ void PoseServer::handle_line(ClientConnection& client, std::string_view line) {
         using T = std::decay_t<decltype(r)>;
         if constexpr (std::is_same_v<T, protocol::WatchRequest>) {
           client.watching = r.enable;
+          client.particles = r.enable ? r.particles : 0;
+          client.grid = r.enable && r.grid;
+          if (client.particles == 0) client.pending_particles.reset();
+          if (!client.grid) client.pending_grid.reset();
+          update_demand();
         } else if constexpr (std::is_same_v<T, protocol::PollRequest>) {
           const auto pose = service_.latest_pose();
           send_to(client,
@@ -275,9 +309,9 @@ protocol::StatusMessage PoseServer::status_with_server_fields() const {
   return status;
 }
 
-void PoseServer::send_to(ClientConnection& client, std::string_view line) {
+void PoseServer::send_to(ClientConnection& client, std::string_view line, bool bulk) {
   if (client.closing) return;
-  switch (client.send(line)) {
+  switch (bulk ? client.send_bulk(line) : client.send(line)) {
     case ClientConnection::SendResult::kOk:
       break;
     case ClientConnection::SendResult::kOverBacklog:
@@ -309,17 +343,22 @@ void PoseServer::close_client(uint64_t id) {
   ::epoll_ctl(epoll_.get(), EPOLL_CTL_DEL, it->second->fd(), nullptr);
   connections_.erase(it);  // closes the fd
   clients_.store(static_cast<int>(connections_.size()), std::memory_order_relaxed);
+  update_demand();
 }
 
 void PoseServer::fan_out_poses() {
   protocol::PoseMessage pose;
-  std::vector<uint64_t> to_close;
   while (poses_.pop(pose)) {
     const std::string line = protocol::encode(pose);
     for (auto& [id, client] : connections_) {
       if (client->watching) send_to(*client, line);
     }
   }
+  close_or_update_all();
+}
+
+void PoseServer::close_or_update_all() {
+  std::vector<uint64_t> to_close;
   for (auto& [id, client] : connections_) {
     if (client->closing) {
       to_close.push_back(id);

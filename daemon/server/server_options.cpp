@@ -26,6 +26,12 @@ Status validate_server_options(const ServerOptions& o) {
   const std::size_t q = o.publish_queue_capacity;
   if (q < 2 || (q & (q - 1)) != 0)
     problem("publish_queue_capacity must be a power of two >= 2, got " + std::to_string(q));
+  if (o.live_queue_capacity < 1)
+    problem("live_queue_capacity must be >= 1, got " + std::to_string(o.live_queue_capacity));
+  if (o.particles_interval.count() < 0) {
+    problem("particles_interval must be >= 0 ms, got " + std::to_string(o.particles_interval.count()) +
+            " ms");
+  }
   if (o.tick_interval.count() <= 0 || o.tick_interval.count() > 250) {
     problem("tick_interval must be in 1..250 ms, got " + std::to_string(o.tick_interval.count()) + " ms");
   }

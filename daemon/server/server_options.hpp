@@ -34,6 +34,11 @@ struct ServerOptions {
   // POSE messages publish() can hand over before the server thread takes them (a power of two).
   std::size_t publish_queue_capacity = 256;
 
+  // v1.1: snapshots publish_live() can hand over before the server thread takes them, and the least time
+  // between two PARTICLES lines to one client (the contract: at most 2 per second).
+  std::size_t live_queue_capacity = 4;
+  std::chrono::milliseconds particles_interval{500};
+
   // Called on the server thread at least every `tick_interval` (<= 250 ms), e.g. to feed the watchdog
   // heartbeat. Must not block.
   std::function<void()> on_tick;

@@ -9,6 +9,7 @@
 
 #include "core/mcl/localizer.hpp"
 #include "daemon/linelocd.hpp"
+#include "daemon/pipeline/daemon_clock.hpp"
 #include "daemon/process/heap.hpp"
 #include "drivers/common/health.hpp"
 
@@ -60,6 +61,10 @@ void Linelocd::localization_thread() {
         spdlog::info("localization: restarting as global localization");
       }
       counters_.converged.store(false);
+      PoseUpdate reset = cmd.pose ? prior_update(*cmd.pose) : PoseUpdate{};
+      reset.t_ns = drivers::monotonic_ns();
+      reset.t_unix = unix_at(reset.t_ns);
+      publish_live_view(nullptr, reset);  // the filter is empty until the next scan: UIs clear their cloud
     }
     ScanJob job;
     while (!stopping() && scans_.pop(job)) {
@@ -88,6 +93,7 @@ void Linelocd::localization_thread() {
       u.correction_s = correction_s;
       updates_.push(u);
       const uint64_t n = counters_.scans.fetch_add(1) + 1;
+      publish_live_view(&job.scan, u);
       counters_.last_scan_ns.store(job.t_ns);
       counters_.last_scan_duration_s.store(job.build_s + correction_s);
       counters_.converged.store(u.converged);

@@ -17,7 +17,7 @@ TEST(PoseServer, SendsVersionOnConnect) {
   TestClient client(rig.path());
   ASSERT_TRUE(client.connected());
   EXPECT_EQ(client.read_line(),
-            "{\"class\":\"VERSION\",\"release\":\"test-1.0\",\"proto_major\":1,\"proto_minor\":0}");
+            "{\"class\":\"VERSION\",\"release\":\"test-1.0\",\"proto_major\":1,\"proto_minor\":1}");
 }
 
 TEST(PoseServer, PollAnswersNoPoseYetThenTheLatestPose) {
