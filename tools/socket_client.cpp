@@ -15,7 +15,9 @@ namespace lineloc::tools {
 namespace {
 
 constexpr int kVersionTimeoutMs = 5000;
-constexpr std::size_t kMaxServerLine = 1 << 20;  // a STATUS with many drivers is a few KB; this is a runaway
+// A STATUS with many drivers is a few KB and a v1.1 PARTICLES line with 10000 samples ~0.5 MB; past this it
+// is a runaway.
+constexpr std::size_t kMaxServerLine = 4 << 20;
 
 std::string how_to_start(const std::string& path) {
   return "is linelocd running? Start it with `sudo systemctl start linelocd`, or run it yourself with "
@@ -103,7 +105,7 @@ Result<std::string> SocketClient::read_line(int timeout_ms) {
       buffer_.erase(0, nl + 1);
       return line;
     }
-    if (buffer_.size() > kMaxServerLine) return Error{"a line from " + path_ + " is longer than 1 MB"};
+    if (buffer_.size() > kMaxServerLine) return Error{"a line from " + path_ + " is longer than 4 MB"};
     int wait = -1;
     if (timeout_ms >= 0) {
       wait = static_cast<int>(

@@ -32,6 +32,8 @@ struct SocketArgs {
   std::optional<double> sigma_deg;  // degrees
   std::string tum;                  // watch: also write the scan poses here (TUM)
   double max_rate = 0;              // watch: print odometry poses at most this often (0: every one)
+  int particles = 0;                // watch: ask for PARTICLES with at most this many samples (v1.1)
+  bool grid = false;                // watch: ask for GRID (v1.1)
 };
 
 int fail(const char* command, int code, const std::string& message) {
@@ -67,8 +69,15 @@ int run_watch(const SocketArgs& a) {
   if (a.count < 0) return fail("watch", kBadInput, "-n must be >= 0 (0: until interrupted)");
   auto client = SocketClient::connect(resolve_socket_path(a.socket));
   if (!client) return fail("watch", kRuntimeFailure, client.error().message);
-  if (Status s = client->send(protocol::WatchRequest{true}); !s)
-    return fail("watch", kRuntimeFailure, s.error().message);
+  if ((a.particles > 0 || a.grid) && client->version().proto_minor < 1) {
+    return fail("watch", kRuntimeFailure,
+                "--particles and --grid need protocol 1.1; linelocd " + client->version().release +
+                    " speaks 1." + std::to_string(client->version().proto_minor));
+  }
+  protocol::WatchRequest request;
+  request.particles = a.particles;
+  request.grid = a.grid;
+  if (Status s = client->send(request); !s) return fail("watch", kRuntimeFailure, s.error().message);
   std::ofstream tum;
   if (!a.tum.empty()) {
     tum.open(a.tum, std::ios::trunc);
@@ -99,8 +108,14 @@ int run_watch(const SocketArgs& a) {
         tum << line << std::flush;
       }
       ++printed;
+    } else if (const auto* p = std::get_if<protocol::ParticlesMessage>(&*m)) {
+      std::cout << (a.json ? raw : format_particles(*p)) << std::endl;
+    } else if (const auto* g = std::get_if<protocol::GridMessage>(&*m)) {
+      std::cout << (a.json ? raw : format_grid(*g)) << std::endl;
     } else if (const auto* e = std::get_if<protocol::ErrorMessage>(&*m)) {
       std::cerr << "lineloc watch: linelocd: " << e->message << "\n";
+      // A refused watch (a bad --particles, say) leaves nothing to watch.
+      if (e->message.rfind("watch: ", 0) == 0) return kRuntimeFailure;
     }
   }
   return kOk;
@@ -209,6 +224,11 @@ void register_socket_commands(CLI::App& app, CommandContext& ctx) {
   watch->add_option("--tum", args->tum, "also write each scan's pose to this TUM file (for lineloc eval)");
   watch->add_option("--max-rate", args->max_rate, "print odometry poses at most HZ times a second (0: all)")
       ->check(CLI::NonNegativeNumber);
+  watch
+      ->add_option("--particles", args->particles,
+                   "also print a summary of each PARTICLES message with at most N samples (protocol 1.1)")
+      ->check(CLI::Range(0, protocol::kMaxWatchParticles));
+  watch->add_flag("--grid", args->grid, "also print a summary of each scan's GRID image (protocol 1.1)");
   watch->callback([args, &ctx] { ctx.exit_code = run_watch(*args); });
   add(app, args, "status", "Print linelocd's state: drivers, queues, scans, socket counters.")
       ->callback([args, &ctx] { ctx.exit_code = run_status(*args); });

@@ -36,6 +36,35 @@ std::string format_pose(const protocol::PoseMessage& p) {
       static_cast<unsigned long long>(p.seq), p.particles, p.neff);
 }
 
+std::string format_particles(const protocol::ParticlesMessage& p) {
+  std::string out = printf_string("particles scan %llu: %zu of %d sent",
+                                  static_cast<unsigned long long>(p.scan), p.x.size(), p.total);
+  double mass = 0, mx = 0, my = 0;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    mass += p.w[i];
+    mx += p.w[i] * p.x[i];
+    my += p.w[i] * p.y[i];
+  }
+  if (!(mass > 0)) return out;
+  mx /= mass;
+  my /= mass;
+  double var = 0;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    var += p.w[i] * ((p.x[i] - mx) * (p.x[i] - mx) + (p.y[i] - my) * (p.y[i] - my));
+  }
+  return out + printf_string("  mean x %.3f m  y %.3f m  spread %.3f m", mx, my, std::sqrt(var / mass));
+}
+
+std::string format_grid(const protocol::GridMessage& g) {
+  // base64: 4 characters per 3 bytes, less the padding.
+  std::size_t bytes = g.png_base64.size() / 4 * 3;
+  if (!g.png_base64.empty() && g.png_base64.back() == '=') --bytes;
+  if (g.png_base64.size() > 1 && g.png_base64[g.png_base64.size() - 2] == '=') --bytes;
+  return printf_string(
+      "grid scan %llu: %d x %d px, %.2f m/px, png %zu bytes  at x %.3f m  y %.3f m  theta %.1f deg",
+      static_cast<unsigned long long>(g.scan), g.width, g.height, g.cell, bytes, g.x, g.y, g.theta * kDeg);
+}
+
 std::string format_status(const protocol::StatusMessage& s) {
   std::string out =
       printf_string("linelocd %s: %s, %s, %llu scans (%llu abandoned), last scan %.1f s, %d clients\n",
