@@ -67,12 +67,11 @@ Ordered server_json(const ServerCounters& s) {
   return j;
 }
 
-// Wire precision of PARTICLES: a 10000-sample line stays well under 1 MB.
-double rounded(double value, double step) { return std::round(value / step) * step; }
-
-Ordered rounded_array(const std::vector<double>& values, double step) {
+// Wire precision of PARTICLES (a 10000-sample line stays well under 1 MB): round to 1 / per_unit. Dividing
+// by the exact integer gives the double nearest k / per_unit, which prints in its shortest form ("0.1235").
+Ordered rounded_array(const std::vector<double>& values, double per_unit) {
   Ordered a = Ordered::array();
-  for (const double v : values) a.push_back(step > 0 ? rounded(v, step) : v);
+  for (const double v : values) a.push_back(per_unit > 0 ? std::round(v * per_unit) / per_unit : v);
   return a;
 }
 
@@ -143,9 +142,9 @@ std::string encode(const ParticlesMessage& m) {
   j["t_mono"] = m.t_mono;
   j["scan"] = m.scan;
   j["total"] = m.total;
-  j["x"] = rounded_array(m.x, 1e-3);
-  j["y"] = rounded_array(m.y, 1e-3);
-  j["theta"] = rounded_array(m.theta, 1e-4);
+  j["x"] = rounded_array(m.x, 1e3);
+  j["y"] = rounded_array(m.y, 1e3);
+  j["theta"] = rounded_array(m.theta, 1e4);
   j["w"] = rounded_array(m.w, 0);
   return line(j);
 }

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/protocol/messages.hpp"
 
@@ -21,6 +22,9 @@ struct LiveDemand {
 struct LiveSnapshot {
   std::optional<protocol::ParticlesMessage> particles;  // at most LiveDemand::particles samples
   std::optional<protocol::GridMessage> grid;
+  // Their encoded lines, made by the producer so that the server thread does not spend milliseconds encoding
+  // (and so delaying POSE lines) for the clients that take the whole sample set; empty: the server encodes.
+  std::string particles_line, grid_line;
 };
 
 class LiveViewSink {

@@ -34,7 +34,9 @@ void PoseServer::take_live_snapshots() {
         if (!client->watching || client->particles <= 0) continue;
         const int n = std::min(client->particles, sent);
         auto& line = lines[n];
-        if (!line) {
+        if (!line && n == sent && !snapshot->particles_line.empty()) {
+          line = std::make_shared<const std::string>(std::move(snapshot->particles_line));
+        } else if (!line) {
           line = std::make_shared<const std::string>(
               protocol::encode(n == sent ? full : protocol::thin_particles(full, n, full.scan)));
         }
@@ -45,7 +47,11 @@ void PoseServer::take_live_snapshots() {
       std::shared_ptr<const std::string> line;
       for (auto& [id, client] : connections_) {
         if (!client->watching || !client->grid) continue;
-        if (!line) line = std::make_shared<const std::string>(protocol::encode(*snapshot->grid));
+        if (!line) {
+          line = std::make_shared<const std::string>(snapshot->grid_line.empty()
+                                                         ? protocol::encode(*snapshot->grid)
+                                                         : std::move(snapshot->grid_line));
+        }
         client->pending_grid = line;
       }
     }

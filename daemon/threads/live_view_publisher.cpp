@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/mcl/localizer.hpp"
+#include "core/protocol/codec.hpp"
 #include "core/protocol/grid_image.hpp"
 #include "core/protocol/particle_samples.hpp"
 #include "core/scan/local_grid.hpp"
@@ -25,6 +26,7 @@ void Linelocd::publish_live_view(const OmniScan* scan, const PoseUpdate& update)
     m.t = update.t_unix;
     m.t_mono = 1e-9 * static_cast<double>(update.t_ns);
     m.scan = scans;
+    snapshot->particles_line = protocol::encode(m);
     snapshot->particles = std::move(m);
   }
   if (demand.grid && scan != nullptr) {
@@ -43,6 +45,7 @@ void Linelocd::publish_live_view(const OmniScan* scan, const PoseUpdate& update)
       g.origin_x = image->origin_x;
       g.origin_y = image->origin_y;
       g.png_base64 = std::move(image->png_base64);
+      snapshot->grid_line = protocol::encode(g);
       snapshot->grid = std::move(g);
     } else {
       spdlog::warn("live view: scan {}: {}", scans, image.error().message);

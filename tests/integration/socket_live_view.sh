@@ -5,7 +5,7 @@
 # prints their one-line summaries. About 30 s.
 # Usage: socket_live_view.sh LINELOCD LINELOC SOURCE_DIR   (KEEP=1 keeps the work folder)
 set -euo pipefail
-linelocd="$1" lineloc="$2" src="$3"
+linelocd="$1" lineloc="$2" src="$(cd "$3" && pwd)"
 command -v python3 >/dev/null || { echo "socket_live_view: python3 is needed"; exit 77; }
 work="$(mktemp -d /tmp/lineloc-live.XXXXXX)"
 pid=""
@@ -20,7 +20,9 @@ lineloc_daemon: 1
 profile: replay
 map: $src/config/maps/campus.yaml
 replay: {session: $work/session, speed: 1.0, loops: 100}
+state: {dir: $work/state, period: 0.5, warm_start: false}
 YAML
+mkdir -p "$work/state"
 sock="$work/l.sock"
 "$linelocd" --config "$work/replay.yaml" --socket "$sock" >>"$work/daemon.log" 2>&1 &
 pid=$!
