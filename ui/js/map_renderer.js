@@ -1,0 +1,117 @@
+// Draws a map's walls fast enough for a city (Monaco: ~23k polygons, ~250k points) at 30+ frames per second:
+// the shapes are built once per map version into Path2D objects in map coordinates, bucketed by a spatial
+// grid so a zoomed-in view strokes only the buckets it sees, and drawn with one setTransform per frame.
+// While the user drags or zooms, the last full rendering is reused as a bitmap (scaled and shifted).
+const GRID = 48; // buckets per side of the map's extent
+
+export class MapRenderer {
+  constructor(model) {
+    this.model = model;
+    this.builtVersion = -1;
+    this.buckets = [];
+    this.layer = document.createElement('canvas');
+    this.layerView = null;
+    this.layerVersion = -1;
+    this.lastDrawnPolygons = 0; // polygons in the buckets stroked by the last full rendering, for tests
+    this.style = { stroke: '#1f4f8a', fill: 'rgba(31,79,138,0.10)', segment: '#7a2d9c', width: 1.4 };
+  }
+
+  build() {
+    const { polygons, segments } = this.model.map;
+    const box = this.model.bounds() || { minX: 0, minY: 0, maxX: 1, maxY: 1 };
+    const w = Math.max(box.maxX - box.minX, 1e-6) / GRID;
+    const h = Math.max(box.maxY - box.minY, 1e-6) / GRID;
+    const cells = new Map();
+    const cellOf = (x, y) => {
+      const i = Math.min(GRID - 1, Math.max(0, Math.floor((x - box.minX) / w)));
+      const j = Math.min(GRID - 1, Math.max(0, Math.floor((y - box.minY) / h)));
+      const key = j * GRID + i;
+      let c = cells.get(key);
+      if (!c) {
+        c = { path: new Path2D(), segs: new Path2D(), minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity, polygons: 0, segments: 0 };
+        cells.set(key, c);
+      }
+      return c;
+    };
+    const grow = (c, x, y) => {
+      if (x < c.minX) c.minX = x;
+      if (x > c.maxX) c.maxX = x;
+      if (y < c.minY) c.minY = y;
+      if (y > c.maxY) c.maxY = y;
+    };
+    for (const p of polygons) {
+      const pts = p.points;
+      if (!pts.length) continue;
+      const c = cellOf(pts[0][0], pts[0][1]);
+      c.path.moveTo(pts[0][0], pts[0][1]);
+      for (let k = 1; k < pts.length; k++) c.path.lineTo(pts[k][0], pts[k][1]);
+      c.path.closePath();
+      for (const q of pts) grow(c, q[0], q[1]);
+      c.polygons++;
+    }
+    for (const s of segments) {
+      const c = cellOf((s[0] + s[2]) / 2, (s[1] + s[3]) / 2);
+      c.segs.moveTo(s[0], s[1]);
+      c.segs.lineTo(s[2], s[3]);
+      grow(c, s[0], s[1]);
+      grow(c, s[2], s[3]);
+      c.segments++;
+    }
+    this.buckets = [...cells.values()];
+    this.builtVersion = this.model.version;
+  }
+
+  // Renders the whole map for `view` into the offscreen layer (the expensive path).
+  renderLayer(view, dpr) {
+    if (this.builtVersion !== this.model.version) this.build();
+    const W = Math.round(view.width * dpr);
+    const H = Math.round(view.height * dpr);
+    if (this.layer.width !== W || this.layer.height !== H) {
+      this.layer.width = W;
+      this.layer.height = H;
+    }
+    const ctx = this.layer.getContext('2d');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, W, H);
+    view.apply(ctx, dpr);
+    const vb = view.visibleBox();
+    ctx.lineWidth = this.style.width / view.scale;
+    ctx.lineJoin = 'round';
+    ctx.fillStyle = this.style.fill;
+    ctx.strokeStyle = this.style.stroke;
+    let drawn = 0;
+    const fill = view.scale > 0.3; // filling a whole city costs more than it shows
+    for (const c of this.buckets) {
+      if (c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY) continue;
+      if (c.polygons) {
+        if (fill) ctx.fill(c.path, 'evenodd');
+        ctx.stroke(c.path);
+        drawn += c.polygons;
+      }
+    }
+    ctx.strokeStyle = this.style.segment;
+    for (const c of this.buckets) {
+      if (!c.segments || c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY) continue;
+      ctx.stroke(c.segs);
+    }
+    this.layerView = view.copy();
+    this.layerVersion = this.model.version;
+    this.lastDrawnPolygons = drawn;
+  }
+
+  // Draws the map into ctx (device pixels, identity transform). `interacting`: reuse the last layer.
+  draw(ctx, view, dpr, interacting) {
+    const fresh = this.layerVersion === this.model.version && view.equals(this.layerView);
+    if (!fresh && !(interacting && this.layerView && this.layerVersion === this.model.version)) this.renderLayer(view, dpr);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (view.equals(this.layerView)) {
+      ctx.drawImage(this.layer, 0, 0);
+      return;
+    }
+    // The layer was rendered for layerView: map it to the current view (scale and shift only).
+    const lv = this.layerView;
+    const k = view.scale / lv.scale;
+    const [ox, oy] = view.toScreen(lv.cx - lv.width / 2 / lv.scale, lv.cy + lv.height / 2 / lv.scale);
+    ctx.drawImage(this.layer, ox * dpr, oy * dpr, this.layer.width * k, this.layer.height * k);
+  }
+}
