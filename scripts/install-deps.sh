@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdc1394-dev libusb-1.0-0-dev libsystemd-dev clang
   python3  # tests/integration: the socket clients (standard library only)
+  chromium nodejs npm  # tests/e2e: the browser UI in headless chromium, driven by playwright-core from npm
   dpkg-dev file systemd  # scripts/package.sh: dpkg-shlibdeps (file finds the ELF files), systemd-analyze/sysusers/tmpfiles
 )
 missing=()

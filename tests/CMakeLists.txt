@@ -72,3 +72,11 @@ foreach(script ${ACCEPT_SCRIPTS})
   add_test(NAME replay.${name} COMMAND bash ${script} $<TARGET_FILE:lineloc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(replay.${name} PROPERTIES LABELS replay SKIP_RETURN_CODE 77 TIMEOUT 3000)
 endforeach()
+
+# End-to-end tests of the browser UI (tests/e2e/run.sh): headless Debian chromium driven by playwright-core
+# (npm, tests/e2e/package-lock.json) against the real `lineloc ui`, and a simulated linelocd for the live view.
+# Label e2e; skipped (77) without chromium or node. Writes docs/ui_editor.png, docs/ui_live.png and
+# build/e2e/frame_times.json.
+add_test(NAME e2e.ui COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/run.sh $<TARGET_FILE:linelocd> $<TARGET_FILE:lineloc>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.ui PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
