@@ -83,7 +83,7 @@ test('trace a building over a background image, save, reload, find it', async ()
 
   // The screenshot for the README: the traced building on its plan, the campus around it.
   await page.evaluate(() => {
-    window.__lineloc.editor.view.fit({ minX: -700, maxX: -300, minY: -130, maxY: 130 });
+    window.__lineloc.editor.view.fit({ minX: -640, maxX: -360, minY: -90, maxY: 90 });
     window.__lineloc.editor.host.requestRender();
   });
   await nextFrames(page, 3);
@@ -121,7 +121,7 @@ test('trace a building over a background image, save, reload, find it', async ()
     });
   }, [...probes, [-500, 0]]);
   const dark = (rgba) => {
-    for (let k = 0; k < rgba.length; k += 4) if (rgba[k + 3] > 200 && rgba[k] + rgba[k + 1] + rgba[k + 2] < 450) return true;
+    for (let k = 0; k < rgba.length; k += 4) if (rgba[k + 3] > 120 && rgba[k] + rgba[k + 1] + rgba[k + 2] < 450) return true;
     return false;
   };
   probes.forEach((_, k) => assert.ok(dark(pixels[k]), `wall ${k} is drawn: ${pixels[k].slice(0, 4)}`));

@@ -12,6 +12,8 @@ import { drawScaleBar } from './view.js';
 
 const $ = (id) => document.getElementById(id);
 const TOL_PX = 7;
+// Map files keep millimetres: new points are rounded to them, and the coordinate field shows them.
+const mm = (v) => (Number.isFinite(v) ? +v.toFixed(3) : v);
 
 export class Editor {
   constructor(model) {
@@ -87,8 +89,10 @@ export class Editor {
   }
 
   snapped(x, y, exclude = null) {
-    if (!$('snap').checked) return { x, y, snapped: null };
-    return snapPoint(this.model, this.view, x, y, { vertices: true, rightAngle: $('snap-right').checked, chain: this.chain, exclude });
+    const p = !$('snap').checked ? { x, y, snapped: null }
+      : snapPoint(this.model, this.view, x, y, { vertices: true, rightAngle: $('snap-right').checked, chain: this.chain, exclude });
+    if (p.snapped === 'vertex' || p.snapped === 'endpoint') return p; // exactly the existing point
+    return { ...p, x: mm(p.x), y: mm(p.y) };
   }
 
   cursorMoved([x, y]) {
@@ -345,7 +349,7 @@ export class Editor {
     const pts = s.kind === 'polygons' ? this.model.polygons[s.index].points : segmentPoints(this.model.segments[s.index]);
     const id = s.kind === 'polygons' && this.model.polygons[s.index].id ? ` (${this.model.polygons[s.index].id})` : '';
     $('selection-info').textContent = `${s.kind}[${s.index}]${id}: ${pts.length} points${s.vertex !== undefined ? `, vertex ${s.vertex}` : ''}`;
-    $('coords').value = pts.map((q) => `${q[0]} ${q[1]}`).join('\n');
+    $('coords').value = pts.map((q) => `${mm(q[0])} ${mm(q[1])}`).join('\n');
   }
 
   backgroundChanged() {

@@ -2,7 +2,30 @@
 // the shapes are built once per map version into Path2D objects in map coordinates, bucketed by a spatial
 // grid so a zoomed-in view strokes only the buckets it sees, and drawn with one setTransform per frame.
 // While the user drags or zooms, the last full rendering is reused as a bitmap (scaled and shifted).
+// Zoomed out, each bucket is stroked from a simplified copy (vertices closer than about a pixel to the last
+// kept one dropped; levels of 2^k metres, built on first use), so a whole city costs what the screen shows.
 const GRID = 48; // buckets per side of the map's extent
+const LOD_PIXELS = 0.7; // the simplification tolerance, in screen pixels
+
+function simplifiedPath(polys, tol) {
+  const path = new Path2D();
+  for (const pts of polys) {
+    let [lx, ly] = pts[0];
+    path.moveTo(lx, ly);
+    let kept = 1;
+    for (let k = 1; k < pts.length; k++) {
+      const [x, y] = pts[k];
+      if (Math.abs(x - lx) < tol && Math.abs(y - ly) < tol) continue;
+      path.lineTo(x, y);
+      lx = x;
+      ly = y;
+      kept++;
+    }
+    if (kept === 1) path.lineTo(lx + tol * 0.5, ly); // smaller than a pixel: a dot
+    path.closePath();
+  }
+  return path;
+}
 
 export class MapRenderer {
   constructor(model) {
@@ -28,7 +51,7 @@ export class MapRenderer {
       const key = j * GRID + i;
       let c = cells.get(key);
       if (!c) {
-        c = { path: new Path2D(), segs: new Path2D(), minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity, polygons: 0, segments: 0 };
+        c = { path: new Path2D(), segs: new Path2D(), rings: [], lod: new Map(), minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity, polygons: 0, segments: 0 };
         cells.set(key, c);
       }
       return c;
@@ -46,6 +69,7 @@ export class MapRenderer {
       c.path.moveTo(pts[0][0], pts[0][1]);
       for (let k = 1; k < pts.length; k++) c.path.lineTo(pts[k][0], pts[k][1]);
       c.path.closePath();
+      c.rings.push(pts);
       for (const q of pts) grow(c, q[0], q[1]);
       c.polygons++;
     }
@@ -80,12 +104,19 @@ export class MapRenderer {
     ctx.fillStyle = this.style.fill;
     ctx.strokeStyle = this.style.stroke;
     let drawn = 0;
-    const fill = view.scale > 0.3; // filling a whole city costs more than it shows
+    const fill = view.scale > 1; // filling a whole city costs more than it shows
+    const level = Math.floor(Math.log2(LOD_PIXELS / view.scale));
+    const tol = level >= -3 ? 2 ** level : 0; // full detail below 1/8 m
     for (const c of this.buckets) {
       if (c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY) continue;
       if (c.polygons) {
-        if (fill) ctx.fill(c.path, 'evenodd');
-        ctx.stroke(c.path);
+        let path = c.path;
+        if (tol > 0) {
+          path = c.lod.get(tol);
+          if (!path) c.lod.set(tol, (path = simplifiedPath(c.rings, tol)));
+        }
+        if (fill) ctx.fill(path, 'evenodd');
+        ctx.stroke(path);
         drawn += c.polygons;
       }
     }
