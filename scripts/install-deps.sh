@@ -9,9 +9,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdc1394-dev libusb-1.0-0-dev libsystemd-dev clang
   python3  # tests/integration: the socket clients (standard library only)
-  chromium nodejs npm  # tests/e2e: the browser UI in headless chromium, driven by playwright-core from npm
+  chromium nodejs  # tests/e2e: the browser UI in headless chromium, driven by playwright-core from npm
   dpkg-dev file systemd  # scripts/package.sh: dpkg-shlibdeps (file finds the ELF files), systemd-analyze/sysusers/tmpfiles
 )
+# Debian's nodejs comes without npm (package npm); a nodejs from elsewhere (NodeSource) brings its own.
+command -v npm >/dev/null || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

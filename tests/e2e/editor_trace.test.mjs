@@ -1,11 +1,13 @@
 // Issue 6, acceptance 1: a person traces a building over a scanned plan. The test draws the plan itself (a
 // PNG with a building outline and two marked reference points), loads it as the background, places it by
 // the two reference points typed in, draws the polygon over the outline with the Polygon tool, saves, reloads
-// and finds the building in the UI's state and in the pixels the canvas shows. Screenshot: docs/ui_editor.png.
+// and finds the building in the UI's state and in the pixels the canvas shows. Screenshot:
+// docs/ui_editor.png.
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { after, before, test } from 'node:test';
-import { launch, mapToPage, nextFrames, openUi, repo, uiUrl, VIEWPORT, waitReady } from './lib.mjs';
+import {after, before, test} from 'node:test';
+
+import {launch, mapToPage, nextFrames, openUi, repo, uiUrl, VIEWPORT, waitReady} from './lib.mjs';
 
 // The plan: 400 x 300 px at 0.2 m/px, its pixel (200, 150) at map (-500, 0), an empty part of the campus.
 const M_PER_PX = 0.2;
@@ -46,11 +48,13 @@ test('trace a building over a background image, save, reload, find it', async ()
   const before = await page.evaluate(() => window.__lineloc.model.polygons.length);
   assert.ok(before > 100, `the campus map is served (${before} polygons)`);
 
-  await page.setInputFiles('[data-testid=bg-file]', { name: 'plan.png', mimeType: 'image/png', buffer: await makePlan(page) });
+  await page.setInputFiles(
+      '[data-testid=bg-file]', {name: 'plan.png', mimeType: 'image/png', buffer: await makePlan(page)});
   await page.waitForFunction(() => window.__lineloc.editor.background.image !== null);
   // Reference points: click the marked pixel on the image (where the image is now), type its map coordinates.
   for (const [i, [u, v]] of REFS.entries()) {
-    const [x, y] = await page.evaluate(([u, v]) => window.__lineloc.editor.background.imageToMap(u, v), [u, v]);
+    const [x, y] =
+        await page.evaluate(([u, v]) => window.__lineloc.editor.background.imageToMap(u, v), [u, v]);
     const [px, py] = await mapToPage(page, x, y);
     await page.mouse.click(px, py);
     const [mx, my] = pxToMap([u, v]);
@@ -64,13 +68,14 @@ test('trace a building over a background image, save, reload, find it', async ()
 
   // Look at the plan, as a person would after placing it; then draw over its outline.
   await page.evaluate(() => {
-    window.__lineloc.editor.view.fit({ minX: -530, maxX: -470, minY: -25, maxY: 25 });
+    window.__lineloc.editor.view.fit({minX: -530, maxX: -470, minY: -25, maxY: 25});
     window.__lineloc.editor.host.requestRender();
   });
   await nextFrames(page, 2);
   await page.click('[data-testid=tool-polygon]');
   for (const corner of BUILDING_PX) {
-    const [x, y] = await page.evaluate(([u, v]) => window.__lineloc.editor.background.imageToMap(u, v), corner);
+    const [x, y] =
+        await page.evaluate(([u, v]) => window.__lineloc.editor.background.imageToMap(u, v), corner);
     const [px, py] = await mapToPage(page, x, y);
     await page.mouse.click(px, py);
   }
@@ -83,19 +88,20 @@ test('trace a building over a background image, save, reload, find it', async ()
 
   // The screenshot for the README: the traced building on its plan, the campus around it.
   await page.evaluate(() => {
-    window.__lineloc.editor.view.fit({ minX: -640, maxX: -360, minY: -90, maxY: 90 });
+    window.__lineloc.editor.view.fit({minX: -640, maxX: -360, minY: -90, maxY: 90});
     window.__lineloc.editor.host.requestRender();
   });
   await nextFrames(page, 3);
-  await page.screenshot({ path: path.join(repo, 'docs/ui_editor.png'), clip: { x: 0, y: 0, ...VIEWPORT } });
+  await page.screenshot({path: path.join(repo, 'docs/ui_editor.png'), clip: {x: 0, y: 0, ...VIEWPORT}});
 
   await page.reload();
   await waitReady(page);
   const found = await page.evaluate((want) => {
     const close = (p, q) => Math.hypot(p[0] - q[0], p[1] - q[1]) < 0.1;
     const polys = window.__lineloc.model.polygons;
-    const i = polys.findIndex((p) => p.points.length === want.length && want.every((w) => p.points.some((q) => close(q, w))));
-    return { i, count: polys.length };
+    const i = polys.findIndex(
+        (p) => p.points.length === want.length && want.every((w) => p.points.some((q) => close(q, w))));
+    return {i, count: polys.length};
   }, BUILDING_PX.map(pxToMap));
   assert.equal(found.count, before + 1, 'the saved map has the new building');
   assert.ok(found.i >= 0, 'the building is in the reloaded map at the traced coordinates');
@@ -103,7 +109,7 @@ test('trace a building over a background image, save, reload, find it', async ()
   // Visually: the canvas shows the building's walls (the map stroke colour) at its edge midpoints, and not
   // in its middle.
   await page.evaluate(() => {
-    window.__lineloc.editor.view.fit({ minX: -560, maxX: -440, minY: -45, maxY: 45 });
+    window.__lineloc.editor.view.fit({minX: -560, maxX: -440, minY: -45, maxY: 45});
     window.__lineloc.editor.host.requestRender();
   });
   await nextFrames(page, 3);
@@ -117,11 +123,13 @@ test('trace a building over a background image, save, reload, find it', async ()
     const g = host.canvas.getContext('2d');
     return pts.map(([x, y]) => {
       const [sx, sy] = host.view.toScreen(x, y);
-      return Array.from(g.getImageData(Math.round(sx * host.dpr) - 1, Math.round(sy * host.dpr) - 1, 3, 3).data);
+      return Array.from(
+          g.getImageData(Math.round(sx * host.dpr) - 1, Math.round(sy * host.dpr) - 1, 3, 3).data);
     });
   }, [...probes, [-500, 0]]);
   const dark = (rgba) => {
-    for (let k = 0; k < rgba.length; k += 4) if (rgba[k + 3] > 120 && rgba[k] + rgba[k + 1] + rgba[k + 2] < 450) return true;
+    for (let k = 0; k < rgba.length; k += 4)
+      if (rgba[k + 3] > 120 && rgba[k] + rgba[k + 1] + rgba[k + 2] < 450) return true;
     return false;
   };
   probes.forEach((_, k) => assert.ok(dark(pixels[k]), `wall ${k} is drawn: ${pixels[k].slice(0, 4)}`));

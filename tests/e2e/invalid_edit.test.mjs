@@ -3,8 +3,9 @@
 // centred, and the file on disk does not change.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { after, before, test } from 'node:test';
-import { launch, mapFile, mapToPage, nextFrames, openUi } from './lib.mjs';
+import {after, before, test} from 'node:test';
+
+import {launch, mapFile, mapToPage, nextFrames, openUi} from './lib.mjs';
 
 let browser;
 before(async () => (browser = await launch()));
@@ -13,10 +14,11 @@ after(async () => browser?.close());
 // Selects polygons[index] by clicking its first edge, as a user would.
 async function selectPolygon(page, index) {
   const edge = await page.evaluate((i) => {
-    const { editor, model } = window.__lineloc;
+    const {editor, model} = window.__lineloc;
     const pts = model.polygons[i].points;
     const xs = pts.map((q) => q[0]), ys = pts.map((q) => q[1]);
-    editor.view.fit({ minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys) }, 0.25);
+    editor.view.fit(
+        {minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys)}, 0.25);
     editor.host.requestRender();
     return [(pts[0][0] + pts[1][0]) / 2, (pts[0][1] + pts[1][1]) / 2];
   }, index);
@@ -42,15 +44,18 @@ async function refusedSave(page, index, coordsText, reason) {
   assert.match(text, new RegExp(`polygons\\[${index}\\]`), 'the message names the element');
   assert.match(text, reason);
   const at = await page.evaluate(() => {
-    const { editor, model } = window.__lineloc;
+    const {editor, model} = window.__lineloc;
     const e = editor.errorElement;
     const pts = model.polygons[e.index].points.filter((q) => q.every(Number.isFinite));
-    const cx = pts.reduce((s, q) => s + q[0], 0) / pts.length, cy = pts.reduce((s, q) => s + q[1], 0) / pts.length;
+    const cx = pts.reduce((s, q) => s + q[0], 0) / pts.length,
+          cy = pts.reduce((s, q) => s + q[1], 0) / pts.length;
     const [sx, sy] = editor.view.toScreen(cx, cy);
-    return { e, sx, sy, w: editor.view.width, h: editor.view.height };
+    return {e, sx, sy, w: editor.view.width, h: editor.view.height};
   });
-  assert.deepEqual(at.e, { kind: 'polygons', index }, 'the named element is highlighted');
-  assert.ok(Math.abs(at.sx - at.w / 2) < at.w / 4 && Math.abs(at.sy - at.h / 2) < at.h / 4, `centred: ${JSON.stringify(at)}`);
+  assert.deepEqual(at.e, {kind: 'polygons', index}, 'the named element is highlighted');
+  assert.ok(
+      Math.abs(at.sx - at.w / 2) < at.w / 4 && Math.abs(at.sy - at.h / 2) < at.h / 4,
+      `centred: ${JSON.stringify(at)}`);
   if (disk) assert.ok(fs.readFileSync(mapFile).equals(disk), 'the map file did not change');
   // Undo the bad edit: the map is as the server has it, and the error goes at the next good save.
   await page.click('[data-testid=undo]');

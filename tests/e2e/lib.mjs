@@ -1,18 +1,21 @@
 // Shared helpers of the end-to-end tests: headless Debian chromium through playwright-core, the server
 // run.sh started (LINELOC_UI_URL), the repository's folders and the shared data.
-import { spawn } from 'node:child_process';
+import {spawn} from 'node:child_process';
 import fs from 'node:fs';
 import net from 'node:net';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import {fileURLToPath} from 'node:url';
+import {chromium} from 'playwright-core';
 
 export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const shared = process.env.LINELOC_SHARED || path.join(repo, '../shared/data');
 export const uiUrl = process.env.LINELOC_UI_URL;
 export const mapFile = process.env.LINELOC_UI_MAP;
 export const buildDir = process.env.LINELOC_BUILD_DIR || path.join(repo, 'build');
-export const VIEWPORT = { width: 1280, height: 800 };
+export const VIEWPORT = {
+  width: 1280,
+  height: 800
+};
 
 export async function launch() {
   return chromium.launch({
@@ -24,7 +27,7 @@ export async function launch() {
 
 // A page on the UI, ready (info and map loaded); uncaught page errors fail the test at close.
 export async function openUi(browser, url = uiUrl, hash = '') {
-  const page = await browser.newPage({ viewport: VIEWPORT });
+  const page = await browser.newPage({viewport: VIEWPORT});
   page.pageErrors = [];
   page.on('pageerror', (e) => page.pageErrors.push(e.message));
   await page.goto(url + hash);
@@ -33,15 +36,17 @@ export async function openUi(browser, url = uiUrl, hash = '') {
 }
 
 export async function waitReady(page) {
-  await page.waitForFunction(() => window.__lineloc && window.__lineloc.state.ready, null, { timeout: 20000 });
+  await page.waitForFunction(() => window.__lineloc && window.__lineloc.state.ready, null, {timeout: 20000});
   await nextFrames(page, 2);
 }
 
 export async function nextFrames(page, n = 1) {
-  await page.evaluate((k) => new Promise((done) => {
-    const step = () => (--k <= 0 ? done() : requestAnimationFrame(step));
-    requestAnimationFrame(step);
-  }), n);
+  await page.evaluate(
+      (k) => new Promise((done) => {
+        const step = () => (--k <= 0 ? done() : requestAnimationFrame(step));
+        requestAnimationFrame(step);
+      }),
+      n);
 }
 
 // Page coordinates of a map point in the editor's (or live view's) canvas.
@@ -58,7 +63,7 @@ export async function freePort() {
   return new Promise((resolve, reject) => {
     const s = net.createServer();
     s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
+      const {port} = s.address();
       s.close(() => resolve(port));
     });
     s.on('error', reject);
@@ -67,13 +72,16 @@ export async function freePort() {
 
 // Starts a process and resolves once a line of its output matches `ready` (with the match), or rejects
 // when it exits first or after timeoutMs. Output goes to logFile.
-export function startProcess(cmd, args, { ready, timeoutMs = 30000, logFile }) {
-  const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+export function startProcess(cmd, args, {ready, timeoutMs = 30000, logFile}) {
+  const child = spawn(cmd, args, {stdio: ['ignore', 'pipe', 'pipe']});
   const log = logFile ? fs.createWriteStream(logFile) : null;
   return new Promise((resolve, reject) => {
     let text = '';
     let done = false;
-    const timer = setTimeout(() => finish(new Error(`${path.basename(cmd)}: not ready after ${timeoutMs} ms:\n${text.slice(-2000)}`)), timeoutMs);
+    const timer = setTimeout(
+        () => finish(
+            new Error(`${path.basename(cmd)}: not ready after ${timeoutMs} ms:\n${text.slice(-2000)}`)),
+        timeoutMs);
     const finish = (err, match) => {
       if (done) return;
       done = true;
@@ -81,7 +89,8 @@ export function startProcess(cmd, args, { ready, timeoutMs = 30000, logFile }) {
       if (err) {
         child.kill('SIGKILL');
         reject(err);
-      } else resolve({ child, match });
+      } else
+        resolve({child, match});
     };
     const onData = (d) => {
       log?.write(d);
@@ -91,7 +100,8 @@ export function startProcess(cmd, args, { ready, timeoutMs = 30000, logFile }) {
     };
     child.stdout.on('data', onData);
     child.stderr.on('data', onData);
-    child.on('exit', (code) => finish(new Error(`${path.basename(cmd)} exited ${code}:\n${text.slice(-2000)}`)));
+    child.on(
+        'exit', (code) => finish(new Error(`${path.basename(cmd)} exited ${code}:\n${text.slice(-2000)}`)));
     if (!ready) finish(null, null);
   });
 }

@@ -16,13 +16,13 @@ async function request(method, path, body, contentType) {
   const headers = {};
   if (token) headers['X-Lineloc-Token'] = token;
   if (contentType) headers['Content-Type'] = contentType;
-  const response = await fetch(path, { method, headers, body });
+  const response = await fetch(path, {method, headers, body});
   const text = await response.text();
   let parsed = null;
   try {
     parsed = text ? JSON.parse(text) : null;
   } catch {
-    parsed = { error: text.slice(0, 300) || `HTTP ${response.status}` };
+    parsed = {error: text.slice(0, 300) || `HTTP ${response.status}`};
   }
   if (!response.ok) throw new ApiError(response.status, parsed);
   return parsed;

@@ -1,15 +1,15 @@
 // A background image (a scanned plan) under the map, placed by reference points: each pairs a pixel of the
 // image with its map coordinates, and >= 2 pairs fit a similarity (least squares) from the image to the map.
 // Image pixels (u, v) have v going down, the map's y goes up, so the fit works on (u, -v).
-import { applySimilarity, fitSimilarity } from './geometry.js';
+import {applySimilarity, fitSimilarity} from './geometry.js';
 
 export class Background {
   constructor(onChange) {
     this.image = null;
     this.name = '';
     this.opacity = 0.6;
-    this.transform = null; // {a, b} on (u, -v)
-    this.refs = []; // {u, v, x, y} with x, y NaN until given
+    this.transform = null;  // {a, b} on (u, -v)
+    this.refs = [];         // {u, v, x, y} with x, y NaN until given
     this.fit = null;
     this.onChange = onChange;
   }
@@ -26,7 +26,7 @@ export class Background {
     // Until reference points place it: centred in the view, 80% of the view's width.
     const s = (0.8 * view.width) / view.scale / img.naturalWidth;
     const [cx, cy] = [view.cx, view.cy];
-    this.transform = { a: [s, 0], b: [cx - (s * img.naturalWidth) / 2, cy + (s * img.naturalHeight) / 2] };
+    this.transform = {a: [s, 0], b: [cx - (s * img.naturalWidth) / 2, cy + (s * img.naturalHeight) / 2]};
     this.onChange();
   }
 
@@ -52,7 +52,7 @@ export class Background {
   }
 
   addRef(u, v) {
-    this.refs.push({ u, v, x: NaN, y: NaN });
+    this.refs.push({u, v, x: NaN, y: NaN});
     this.onChange();
     return this.refs.length - 1;
   }
@@ -78,8 +78,8 @@ export class Background {
     const done = this.refs.filter((r) => Number.isFinite(r.x) && Number.isFinite(r.y));
     const fit = fitSimilarity(done.map((r) => [r.u, -r.v]), done.map((r) => [r.x, r.y]));
     if (fit) {
-      this.fit = { ...fit, points: done.length, metresPerPixel: Math.hypot(fit.a[0], fit.a[1]) };
-      this.transform = { a: fit.a, b: fit.b };
+      this.fit = {...fit, points: done.length, metresPerPixel: Math.hypot(fit.a[0], fit.a[1])};
+      this.transform = {a: fit.a, b: fit.b};
     } else {
       this.fit = null;
     }

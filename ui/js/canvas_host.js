@@ -2,7 +2,7 @@
 // when something changed), wheel zoom about the cursor and panning with the middle button, with space held,
 // or whenever `panAllowed()` says the current tool pans. While a drag or a wheel burst is going on the
 // frame is marked `interacting`, so expensive layers may reuse their last bitmap.
-import { View } from './view.js';
+import {View} from './view.js';
 
 export class CanvasHost {
   constructor(canvas, draw) {
@@ -12,15 +12,15 @@ export class CanvasHost {
     this.draw = draw;
     this.dpr = window.devicePixelRatio || 1;
     this.pending = false;
-    this.dragging = null; // {x, y} while panning
+    this.dragging = null;  // {x, y} while panning
     this.wheelUntil = 0;
     this.spaceHeld = false;
     this.panAllowed = () => false;
     this.onCursor = () => {};
-    this.frameTimes = []; // ms spent in draw() for the last frames, for tests and the HUD
+    this.frameTimes = [];  // ms spent in draw() for the last frames, for tests and the HUD
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
     this.resize();
-    canvas.addEventListener('wheel', (e) => this.wheel(e), { passive: false });
+    canvas.addEventListener('wheel', (e) => this.wheel(e), {passive: false});
     canvas.addEventListener('pointerdown', (e) => this.panStart(e));
     canvas.addEventListener('pointermove', (e) => this.panMove(e));
     canvas.addEventListener('pointerup', (e) => this.panEnd(e));
@@ -59,7 +59,8 @@ export class CanvasHost {
     this.draw(ctx, this.view, this.dpr, this.interacting);
     this.frameTimes.push(performance.now() - t0);
     if (this.frameTimes.length > 240) this.frameTimes.shift();
-    if (!this.interacting && this.wasInteracting) this.requestRender(); // the full-quality frame after a drag
+    if (!this.interacting && this.wasInteracting)
+      this.requestRender();  // the full-quality frame after a drag
     this.wasInteracting = this.interacting;
   }
 

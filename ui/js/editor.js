@@ -1,14 +1,14 @@
 // The map editor: tools (select/move, pan, segment, polygon, split, delete, reference point), snapping,
 // undo/redo, the selection's coordinate field, the background image and the server round trips (save,
 // import) with errors shown in the panel and at the element the server names.
-import { api } from './api.js';
-import { Background } from './background.js';
-import { CanvasHost } from './canvas_host.js';
-import { clearError, errorText, showError } from './errors.js';
-import { hitEdge, hitShape, hitVertex, segmentPoints, shapeBounds } from './editor_hits.js';
-import { MapRenderer } from './map_renderer.js';
-import { snapPoint } from './snapping.js';
-import { drawScaleBar } from './view.js';
+import {api} from './api.js';
+import {Background} from './background.js';
+import {CanvasHost} from './canvas_host.js';
+import {hitEdge, hitShape, hitVertex, segmentPoints, shapeBounds} from './editor_hits.js';
+import {clearError, errorText, showError} from './errors.js';
+import {MapRenderer} from './map_renderer.js';
+import {snapPoint} from './snapping.js';
+import {drawScaleBar} from './view.js';
 
 const $ = (id) => document.getElementById(id);
 const TOL_PX = 7;
@@ -20,17 +20,18 @@ export class Editor {
     this.model = model;
     this.renderer = new MapRenderer(model);
     this.background = new Background(() => this.backgroundChanged());
-    this.host = new CanvasHost($('editor-canvas'), (ctx, view, dpr, interacting) => this.draw(ctx, view, dpr, interacting));
+    this.host = new CanvasHost(
+        $('editor-canvas'), (ctx, view, dpr, interacting) => this.draw(ctx, view, dpr, interacting));
     this.host.panAllowed = () => this.tool === 'pan';
     this.host.onCursor = (p) => this.cursorMoved(p);
     this.host.onFirstSize = () => this.fit();
     this.tool = 'select';
-    this.selection = null; // {kind, index, vertex?}
-    this.errorElement = null; // {kind, index} the server refused
-    this.chain = []; // points of the segment / polygon being drawn
-    this.cursor = null; // snapped cursor, map metres
-    this.drag = null; // {mode: 'move'|'vertex', start, current}
-    this.pickRef = -1; // reference point whose map coordinates the next click gives
+    this.selection = null;     // {kind, index, vertex?}
+    this.errorElement = null;  // {kind, index} the server refused
+    this.chain = [];           // points of the segment / polygon being drawn
+    this.cursor = null;        // snapped cursor, map metres
+    this.drag = null;          // {mode: 'move'|'vertex', start, current}
+    this.pickRef = -1;         // reference point whose map coordinates the next click gives
     this.readOnly = false;
     model.onChange(() => this.modelChanged());
     this.bindUi();
@@ -42,14 +43,22 @@ export class Editor {
   }
 
   bindUi() {
-    document.querySelectorAll('#tools button').forEach((b) => b.addEventListener('click', () => this.setTool(b.dataset.tool)));
+    document.querySelectorAll('#tools button')
+        .forEach((b) => b.addEventListener('click', () => this.setTool(b.dataset.tool)));
     $('undo').addEventListener('click', () => this.model.undo());
     $('redo').addEventListener('click', () => this.model.redo());
     $('save').addEventListener('click', () => this.save());
     $('fit').addEventListener('click', () => this.fit());
-    $('import-file').addEventListener('change', (e) => e.target.files[0] && this.importFile(e.target.files[0]).finally(() => (e.target.value = '')));
+    $('import-file')
+        .addEventListener(
+            'change',
+            (e) =>
+                e.target.files[0] && this.importFile(e.target.files[0]).finally(() => (e.target.value = '')));
     $('coords-apply').addEventListener('click', () => this.applyCoords());
-    $('bg-file').addEventListener('change', (e) => e.target.files[0] && this.background.load(e.target.files[0], this.view).then(() => this.setTool('reference')));
+    $('bg-file').addEventListener(
+        'change',
+        (e) => e.target.files[0] &&
+            this.background.load(e.target.files[0], this.view).then(() => this.setTool('reference')));
     $('bg-opacity').addEventListener('input', (e) => {
       this.background.opacity = +e.target.value;
       this.host.requestRender();
@@ -70,15 +79,18 @@ export class Editor {
     this.tool = tool;
     this.chain = [];
     this.pickRef = -1;
-    document.querySelectorAll('#tools button').forEach((b) => b.classList.toggle('active', b.dataset.tool === tool));
+    document.querySelectorAll('#tools button')
+        .forEach((b) => b.classList.toggle('active', b.dataset.tool === tool));
     this.host.canvas.style.cursor = tool === 'pan' ? 'grab' : tool === 'select' ? 'default' : 'crosshair';
     this.host.requestRender();
   }
 
   fit() {
     const b = this.model.bounds();
-    if (b) this.view.fit(b);
-    else this.view.fit({ minX: -50, minY: -50, maxX: 50, maxY: 50 });
+    if (b)
+      this.view.fit(b);
+    else
+      this.view.fit({minX: -50, minY: -50, maxX: 50, maxY: 50});
     this.host.requestRender();
   }
 
@@ -89,10 +101,13 @@ export class Editor {
   }
 
   snapped(x, y, exclude = null) {
-    const p = !$('snap').checked ? { x, y, snapped: null }
-      : snapPoint(this.model, this.view, x, y, { vertices: true, rightAngle: $('snap-right').checked, chain: this.chain, exclude });
-    if (p.snapped === 'vertex' || p.snapped === 'endpoint') return p; // exactly the existing point
-    return { ...p, x: mm(p.x), y: mm(p.y) };
+    const p = !$('snap').checked ?
+        {x, y, snapped: null} :
+        snapPoint(
+            this.model, this.view, x, y,
+            {vertices: true, rightAngle: $('snap-right').checked, chain: this.chain, exclude});
+    if (p.snapped === 'vertex' || p.snapped === 'endpoint') return p;  // exactly the existing point
+    return {...p, x: mm(p.x), y: mm(p.y)};
   }
 
   cursorMoved([x, y]) {
@@ -113,18 +128,19 @@ export class Editor {
     if (this.tool === 'select') {
       const v = hitVertex(this.model, this.selection, x, y, tol);
       if (v) {
-        this.selection = { ...this.selection, vertex: v.vertex };
-        this.drag = { mode: 'vertex', start: [x, y], current: [x, y] };
+        this.selection = {...this.selection, vertex: v.vertex};
+        this.drag = {mode: 'vertex', start: [x, y], current: [x, y]};
       } else {
         const hit = hitShape(this.model, x, y, tol);
         this.selection = hit;
-        this.drag = hit ? { mode: 'move', start: [x, y], current: [x, y] } : null;
+        this.drag = hit ? {mode: 'move', start: [x, y], current: [x, y]} : null;
       }
       if (this.drag) this.host.canvas.setPointerCapture(e.pointerId);
       this.selectionChanged();
     } else if (this.tool === 'segment') {
       const p = this.snapped(x, y);
-      if (!this.chain.length) this.chain = [[p.x, p.y]];
+      if (!this.chain.length)
+        this.chain = [[p.x, p.y]];
       else {
         const [a] = this.chain;
         if (a[0] !== p.x || a[1] !== p.y) this.commit(() => this.model.addSegment([a[0], a[1], p.x, p.y]));
@@ -133,8 +149,10 @@ export class Editor {
     } else if (this.tool === 'polygon') {
       const p = this.snapped(x, y);
       const first = this.chain[0];
-      if (first && this.chain.length >= 3 && Math.hypot(first[0] - p.x, first[1] - p.y) < tol) this.closePolygon();
-      else this.chain.push([p.x, p.y]);
+      if (first && this.chain.length >= 3 && Math.hypot(first[0] - p.x, first[1] - p.y) < tol)
+        this.closePolygon();
+      else
+        this.chain.push([p.x, p.y]);
     } else if (this.tool === 'split') {
       const h = hitEdge(this.model, x, y, tol);
       if (h) this.split(h);
@@ -153,10 +171,11 @@ export class Editor {
   pointerMove(e) {
     const [x, y] = this.mapPoint(e);
     if (this.drag) {
-      const p = this.drag.mode === 'vertex' ? this.snapped(x, y, this.selection) : { x, y };
+      const p = this.drag.mode === 'vertex' ? this.snapped(x, y, this.selection) : {x, y};
       this.drag.current = [p.x, p.y];
     }
-    this.cursor = this.tool === 'segment' || this.tool === 'polygon' || this.pickRef >= 0 ? this.snapped(x, y) : { x, y };
+    this.cursor =
+        this.tool === 'segment' || this.tool === 'polygon' || this.pickRef >= 0 ? this.snapped(x, y) : {x, y};
     this.host.requestRender();
   }
 
@@ -168,18 +187,25 @@ export class Editor {
     const dy = d.current[1] - d.start[1];
     if (dx === 0 && dy === 0) return;
     const next = this.movedShape(d);
-    const { kind, index } = this.selection;
-    this.commit(() => (kind === 'polygons' ? this.model.setPolygon(index, next) : this.model.setSegment(index, next)));
+    const {kind, index} = this.selection;
+    this.commit(
+        () =>
+            (kind === 'polygons' ? this.model.setPolygon(index, next) : this.model.setSegment(index, next)));
   }
 
   // The selected shape as the drag would leave it.
   movedShape(d) {
-    const { kind, index, vertex } = this.selection;
+    const {kind, index, vertex} = this.selection;
     const dx = d.current[0] - d.start[0];
     const dy = d.current[1] - d.start[1];
-    const pts = kind === 'polygons' ? this.model.polygons[index].points : segmentPoints(this.model.segments[index]);
-    const moved = pts.map((q, k) => (d.mode === 'move' ? [q[0] + dx, q[1] + dy] : k === vertex ? [d.current[0], d.current[1]] : [q[0], q[1]]));
-    if (kind === 'polygons') return { ...this.model.polygons[index], points: moved };
+    const pts =
+        kind === 'polygons' ? this.model.polygons[index].points : segmentPoints(this.model.segments[index]);
+    const moved = pts.map(
+        (q, k) =>
+            (d.mode === 'move' ? [q[0] + dx, q[1] + dy] :
+                 k === vertex  ? [d.current[0], d.current[1]] :
+                                 [q[0], q[1]]));
+    if (kind === 'polygons') return {...this.model.polygons[index], points: moved};
     return [moved[0][0], moved[0][1], moved[1][0], moved[1][1]];
   }
 
@@ -206,7 +232,7 @@ export class Editor {
     } else if (e.key === 'Delete' || e.key === 'Backspace') {
       this.deleteSelection();
     } else if (!ctrl) {
-      const tool = { s: 'select', p: 'pan', l: 'segment', g: 'polygon', x: 'split' }[e.key.toLowerCase()];
+      const tool = {s: 'select', p: 'pan', l: 'segment', g: 'polygon', x: 'split'}[e.key.toLowerCase()];
       if (tool) this.setTool(tool);
     }
   }
@@ -219,21 +245,23 @@ export class Editor {
   }
 
   closePolygon() {
-    if (this.chain.length < 3) return showError(`Polygon: ${this.chain.length} points; a polygon needs at least 3`);
+    if (this.chain.length < 3)
+      return showError(`Polygon: ${this.chain.length} points; a polygon needs at least 3`);
     const points = this.chain;
     this.chain = [];
-    this.commit(() => this.model.addPolygon({ points }));
-    this.selection = { kind: 'polygons', index: this.model.polygons.length - 1 };
+    this.commit(() => this.model.addPolygon({points}));
+    this.selection = {kind: 'polygons', index: this.model.polygons.length - 1};
     this.selectionChanged();
   }
 
   split(h) {
-    if (h.kind === 'segments') this.commit(() => this.model.splitSegment(h.index, h.x, h.y));
+    if (h.kind === 'segments')
+      this.commit(() => this.model.splitSegment(h.index, h.x, h.y));
     else {
       const p = this.model.polygons[h.index];
       const points = p.points.slice();
       points.splice(h.edge + 1, 0, [h.x, h.y]);
-      this.commit(() => this.model.setPolygon(h.index, { ...p, points }));
+      this.commit(() => this.model.setPolygon(h.index, {...p, points}));
     }
   }
 
@@ -244,8 +272,8 @@ export class Editor {
     if (s.kind === 'polygons' && s.vertex !== undefined) {
       const p = this.model.polygons[s.index];
       const points = p.points.filter((_, k) => k !== s.vertex);
-      this.commit(() => this.model.setPolygon(s.index, { ...p, points }));
-      this.selection = { kind: s.kind, index: s.index };
+      this.commit(() => this.model.setPolygon(s.index, {...p, points}));
+      this.selection = {kind: s.kind, index: s.index};
     } else {
       this.commit(() => this.model.remove(s.kind, s.index));
       this.selection = null;
@@ -270,7 +298,7 @@ export class Editor {
       if (points.length !== 2) return showError(`Points: a segment has 2 points, got ${points.length}`);
       this.commit(() => this.model.setSegment(s.index, [...points[0], ...points[1]]));
     } else {
-      this.commit(() => this.model.setPolygon(s.index, { ...this.model.polygons[s.index], points }));
+      this.commit(() => this.model.setPolygon(s.index, {...this.model.polygons[s.index], points}));
     }
   }
 
@@ -280,7 +308,8 @@ export class Editor {
       const r = await api.putMap(this.model.toText());
       clearError();
       this.errorElement = null;
-      $('editor-message').textContent = `saved: ${r.polygons} polygons, ${r.segments} segments${r.warning ? ` (${r.warning})` : ''}`;
+      $('editor-message').textContent =
+          `saved: ${r.polygons} polygons, ${r.segments} segments${r.warning ? ` (${r.warning})` : ''}`;
       this.host.requestRender();
       return r;
     } catch (e) {
@@ -298,8 +327,9 @@ export class Editor {
       this.model.replace(r.map);
       this.fit();
       const c = r.counts;
-      $('import-summary').textContent =
-        `imported ${file.name}: ${c.buildings} buildings, ${c.rings} rings, ${c.segments} segments; skipped ${c.skipped_outside_bbox} outside the bbox, ${c.skipped_unsupported} unsupported, ${c.skipped_invalid} invalid (not saved yet)`;
+      $('import-summary').textContent = `imported ${file.name}: ${c.buildings} buildings, ${c.rings} rings, ${
+          c.segments} segments; skipped ${c.skipped_outside_bbox} outside the bbox, ${
+          c.skipped_unsupported} unsupported, ${c.skipped_invalid} invalid (not saved yet)`;
       this.lastImport = r.counts;
       return r.counts;
     } catch (e) {
@@ -314,8 +344,8 @@ export class Editor {
     showError(errorText(e, what));
     const m = /^(polygons|segments)\[(\d+)\]/.exec((e.body && e.body.element) || '');
     if (m && this.model[m[1]][+m[2]]) {
-      this.errorElement = { kind: m[1], index: +m[2] };
-      this.selection = { ...this.errorElement };
+      this.errorElement = {kind: m[1], index: +m[2]};
+      this.selection = {...this.errorElement};
       this.selectionChanged();
       const b = shapeBounds(this.model, this.errorElement);
       if (b) {
@@ -331,10 +361,12 @@ export class Editor {
   modelChanged() {
     const s = this.selection;
     if (s && !this.model[s.kind][s.index]) this.selection = null;
-    if (this.errorElement && !this.model[this.errorElement.kind][this.errorElement.index]) this.errorElement = null;
+    if (this.errorElement && !this.model[this.errorElement.kind][this.errorElement.index])
+      this.errorElement = null;
     $('undo').disabled = !this.model.undoStack.length;
     $('redo').disabled = !this.model.redoStack.length;
-    $('map-summary').textContent = `${this.model.polygons.length} polygons, ${this.model.segments.length} segments${this.model.undoStack.length ? ' (edited)' : ''}`;
+    $('map-summary').textContent = `${this.model.polygons.length} polygons, ${
+        this.model.segments.length} segments${this.model.undoStack.length ? ' (edited)' : ''}`;
     this.selectionChanged();
     this.host.requestRender();
   }
@@ -346,9 +378,13 @@ export class Editor {
       $('coords').value = '';
       return;
     }
-    const pts = s.kind === 'polygons' ? this.model.polygons[s.index].points : segmentPoints(this.model.segments[s.index]);
-    const id = s.kind === 'polygons' && this.model.polygons[s.index].id ? ` (${this.model.polygons[s.index].id})` : '';
-    $('selection-info').textContent = `${s.kind}[${s.index}]${id}: ${pts.length} points${s.vertex !== undefined ? `, vertex ${s.vertex}` : ''}`;
+    const pts = s.kind === 'polygons' ? this.model.polygons[s.index].points :
+                                        segmentPoints(this.model.segments[s.index]);
+    const id = s.kind === 'polygons' && this.model.polygons[s.index].id ?
+        ` (${this.model.polygons[s.index].id})` :
+        '';
+    $('selection-info').textContent = `${s.kind}[${s.index}]${id}: ${pts.length} points${
+        s.vertex !== undefined ? `, vertex ${s.vertex}` : ''}`;
     $('coords').value = pts.map((q) => `${mm(q[0])} ${mm(q[1])}`).join('\n');
   }
 
@@ -358,14 +394,18 @@ export class Editor {
     this.background.refs.forEach((r, i) => {
       const li = document.createElement('li');
       li.dataset.testid = `ref-${i}`;
-      li.innerHTML = `px ${r.u.toFixed(0)},${r.v.toFixed(0)} &rarr; x <input data-testid="ref-x-${i}"> y <input data-testid="ref-y-${i}"> <button data-testid="ref-pick-${i}" title="click the point on the map">pick</button> <button data-testid="ref-del-${i}">&times;</button>`;
+      li.innerHTML = `px ${r.u.toFixed(0)},${r.v.toFixed(0)} &rarr; x <input data-testid="ref-x-${
+          i}"> y <input data-testid="ref-y-${i}"> <button data-testid="ref-pick-${
+          i}" title="click the point on the map">pick</button> <button data-testid="ref-del-${
+          i}">&times;</button>`;
       const [xi, yi, pick, del] = li.querySelectorAll('input, button');
       if (Number.isFinite(r.x)) xi.value = r.x;
       if (Number.isFinite(r.y)) yi.value = r.y;
       const set = () => {
         if (xi.value.trim() === '' || yi.value.trim() === '') return;
         const x = Number(xi.value), y = Number(yi.value);
-        if (!Number.isFinite(x) || !Number.isFinite(y)) return showError(`Reference point ${i + 1}: map coordinates must be numbers`);
+        if (!Number.isFinite(x) || !Number.isFinite(y))
+          return showError(`Reference point ${i + 1}: map coordinates must be numbers`);
         this.background.setRefMap(i, x, y);
       };
       xi.addEventListener('change', set);
@@ -375,7 +415,11 @@ export class Editor {
       list.appendChild(li);
     });
     const f = this.background.fit;
-    $('bg-fit-info').textContent = !this.background.image ? '' : f ? `placed by ${f.points} points: ${f.metresPerPixel.toPrecision(4)} m/px, rms ${f.rms.toFixed(3)} m` : 'place it by 2 or more reference points';
+    $('bg-fit-info').textContent = !this.background.image ?
+        '' :
+        f ?
+        `placed by ${f.points} points: ${f.metresPerPixel.toPrecision(4)} m/px, rms ${f.rms.toFixed(3)} m` :
+        'place it by 2 or more reference points';
     this.host.requestRender();
   }
 
@@ -386,7 +430,8 @@ export class Editor {
     view.apply(ctx, dpr);
     const px = 1 / view.scale;
     const strokeShape = (sel, color, width) => {
-      const pts = sel.kind === 'polygons' ? this.model.polygons[sel.index].points : segmentPoints(this.model.segments[sel.index]);
+      const pts = sel.kind === 'polygons' ? this.model.polygons[sel.index].points :
+                                            segmentPoints(this.model.segments[sel.index]);
       ctx.beginPath();
       pts.forEach((q, k) => (k ? ctx.lineTo(q[0], q[1]) : ctx.moveTo(q[0], q[1])));
       if (sel.kind === 'polygons') ctx.closePath();
@@ -415,7 +460,8 @@ export class Editor {
         ctx.setLineDash([]);
       }
     }
-    if (this.errorElement) strokeShape(this.errorElement, '#e01b1b', 4); // over the selection: the reason it is selected
+    if (this.errorElement)
+      strokeShape(this.errorElement, '#e01b1b', 4);  // over the selection: the reason it is selected
     if (this.chain.length) {
       ctx.beginPath();
       this.chain.forEach((q, k) => (k ? ctx.lineTo(q[0], q[1]) : ctx.moveTo(q[0], q[1])));
@@ -426,7 +472,8 @@ export class Editor {
       ctx.fillStyle = '#0a9d58';
       for (const q of this.chain) ctx.fillRect(q[0] - 3 * px, q[1] - 3 * px, 6 * px, 6 * px);
     }
-    if (this.cursor && this.cursor.snapped && (this.chain.length || this.tool === 'segment' || this.tool === 'polygon')) {
+    if (this.cursor && this.cursor.snapped &&
+        (this.chain.length || this.tool === 'segment' || this.tool === 'polygon')) {
       ctx.beginPath();
       ctx.arc(this.cursor.x, this.cursor.y, 6 * px, 0, 2 * Math.PI);
       ctx.strokeStyle = '#0a9d58';

@@ -6,7 +6,7 @@ export function closestOnSegment(px, py, x1, y1, x2, y2) {
   const t = l2 > 0 ? Math.max(0, Math.min(1, ((px - x1) * dx + (py - y1) * dy) / l2)) : 0;
   const x = x1 + t * dx;
   const y = y1 + t * dy;
-  return { x, y, t, d: Math.hypot(px - x, py - y) };
+  return {x, y, t, d: Math.hypot(px - x, py - y)};
 }
 
 // The polygon's edges as [x1, y1, x2, y2] with their index (edge k runs from point k to point k+1).
@@ -35,15 +35,21 @@ export function fitSimilarity(from, to) {
   if (n < 2 || to.length !== n) return null;
   let fx = 0, fy = 0, tx = 0, ty = 0;
   for (let i = 0; i < n; i++) {
-    fx += from[i][0]; fy += from[i][1]; tx += to[i][0]; ty += to[i][1];
+    fx += from[i][0];
+    fy += from[i][1];
+    tx += to[i][0];
+    ty += to[i][1];
   }
-  fx /= n; fy /= n; tx /= n; ty /= n;
+  fx /= n;
+  fy /= n;
+  tx /= n;
+  ty /= n;
   let re = 0, im = 0, den = 0;
   for (let i = 0; i < n; i++) {
     const ux = from[i][0] - fx, uy = from[i][1] - fy;
     const vx = to[i][0] - tx, vy = to[i][1] - ty;
-    re += vx * ux + vy * uy; // (v * conj(u)).re
-    im += vy * ux - vx * uy; // (v * conj(u)).im
+    re += vx * ux + vy * uy;  // (v * conj(u)).re
+    im += vy * ux - vx * uy;  // (v * conj(u)).im
     den += ux * ux + uy * uy;
   }
   if (!(den > 0)) return null;
@@ -51,10 +57,10 @@ export function fitSimilarity(from, to) {
   const b = [tx - (a[0] * fx - a[1] * fy), ty - (a[0] * fy + a[1] * fx)];
   let err = 0;
   for (let i = 0; i < n; i++) {
-    const [x, y] = applySimilarity({ a, b }, from[i]);
+    const [x, y] = applySimilarity({a, b}, from[i]);
     err += (x - to[i][0]) ** 2 + (y - to[i][1]) ** 2;
   }
-  return { a, b, rms: Math.sqrt(err / n) };
+  return {a, b, rms: Math.sqrt(err / n)};
 }
 
 export function applySimilarity(t, [x, y]) {

@@ -2,11 +2,11 @@
 // and GRID lines, and UI lines about the daemon connection) drawn over the map: particles, the pose with its
 // 2-sigma covariance ellipse, the trajectory, the lines visible from the estimate and the last local grid.
 // Set pose: press at the position and drag towards the heading.
-import { api } from './api.js';
-import { CanvasHost } from './canvas_host.js';
-import { clearError, errorText, showError } from './errors.js';
-import { MapRenderer } from './map_renderer.js';
-import { showDaemon, showStatus } from './status_panel.js';
+import {api} from './api.js';
+import {CanvasHost} from './canvas_host.js';
+import {clearError, errorText, showError} from './errors.js';
+import {MapRenderer} from './map_renderer.js';
+import {showDaemon, showStatus} from './status_panel.js';
 
 const $ = (id) => document.getElementById(id);
 const MAX_TRAJECTORY = 20000;
@@ -15,19 +15,22 @@ export class Live {
   constructor(model) {
     this.model = model;
     this.renderer = new MapRenderer(model);
-    this.renderer.style = { stroke: '#56657a', fill: 'rgba(86,101,122,0.08)', segment: '#56657a', width: 1.2 };
-    this.host = new CanvasHost($('live-canvas'), (ctx, view, dpr, interacting) => this.draw(ctx, view, dpr, interacting));
+    this.renderer.style = {stroke: '#56657a', fill: 'rgba(86,101,122,0.08)', segment: '#56657a', width: 1.2};
+    this.host = new CanvasHost(
+        $('live-canvas'), (ctx, view, dpr, interacting) => this.draw(ctx, view, dpr, interacting));
     this.host.onFirstSize = () => this.fit();
-    this.host.onCursor = ([x, y]) => ($('live-cursor-xy').textContent = `x ${x.toFixed(2)} m, y ${y.toFixed(2)} m`);
+    this.host.onCursor = ([x, y]) =>
+        ($('live-cursor-xy').textContent = `x ${x.toFixed(2)} m, y ${y.toFixed(2)} m`);
     this.pose = null;
     this.trajectory = [];
     this.particles = null;
-    this.grid = null; // {msg, image}
+    this.grid = null;  // {msg, image}
     this.visible = [];
     this.visibleAt = 0;
     this.visibleBusy = false;
     this.status = null;
-    this.events = { POSE: 0, STATUS: 0, PARTICLES: 0, GRID: 0, VERSION: 0, UI: 0 };
+    this.scanPoses = 0;  // POSEs after a scan's correction (source "scan")
+    this.events = {POSE: 0, STATUS: 0, PARTICLES: 0, GRID: 0, VERSION: 0, UI: 0};
     this.setPoseMode = false;
     this.poseDrag = null;
     this.source = null;
@@ -41,14 +44,15 @@ export class Live {
       $('set-pose-mode').classList.toggle('active', this.setPoseMode);
     });
     $('global').addEventListener('click', () => this.call(() => api.global(), 'Global localization'));
-    for (const id of ['show-grid', 'show-particles', 'follow']) $(id).addEventListener('change', () => this.host.requestRender());
+    for (const id of ['show-grid', 'show-particles', 'follow'])
+      $(id).addEventListener('change', () => this.host.requestRender());
     const c = this.host.canvas;
     this.host.panAllowed = () => !this.setPoseMode;
     c.addEventListener('pointerdown', (e) => {
       if (e.button !== 0 || !this.setPoseMode) return;
       c.setPointerCapture(e.pointerId);
       const p = this.host.view.toMap(...this.host.eventPoint(e));
-      this.poseDrag = { start: p, end: p };
+      this.poseDrag = {start: p, end: p};
     });
     c.addEventListener('pointermove', (e) => {
       if (!this.poseDrag) return;
@@ -70,7 +74,7 @@ export class Live {
     if (!d) return;
     const [x, y] = d.start;
     const dx = d.end[0] - x, dy = d.end[1] - y;
-    const body = { x, y };
+    const body = {x, y};
     // A drag shorter than ~10 px gives no heading: the daemon spreads theta.
     if (Math.hypot(dx, dy) * this.host.view.scale > 10) body.theta = Math.atan2(dy, dx);
     await this.call(() => api.setPose(body), 'Set pose');
@@ -107,10 +111,13 @@ export class Live {
     if (m.class in this.events) this.events[m.class]++;
     if (m.class === 'POSE') {
       this.pose = m;
+      if (m.source === 'scan') this.scanPoses++;
       const last = this.trajectory[this.trajectory.length - 1];
       if (!last || Math.hypot(last[0] - m.x, last[1] - m.y) > 0.02) this.trajectory.push([m.x, m.y]);
-      if (this.trajectory.length > MAX_TRAJECTORY) this.trajectory.splice(0, this.trajectory.length - MAX_TRAJECTORY);
-      $('live-pose').textContent = `pose x ${m.x.toFixed(2)} y ${m.y.toFixed(2)} theta ${((m.theta * 180) / Math.PI).toFixed(1)} deg (${m.source}${m.converged ? ', converged' : ''})`;
+      if (this.trajectory.length > MAX_TRAJECTORY)
+        this.trajectory.splice(0, this.trajectory.length - MAX_TRAJECTORY);
+      $('live-pose').textContent = `pose x ${m.x.toFixed(2)} y ${m.y.toFixed(2)} theta ${
+          ((m.theta * 180) / Math.PI).toFixed(1)} deg (${m.source}${m.converged ? ', converged' : ''})`;
       if ($('follow').checked) this.follow();
       this.maybeFetchVisible();
     } else if (m.class === 'STATUS') {
@@ -125,7 +132,7 @@ export class Live {
     } else if (m.class === 'GRID') {
       const image = new Image();
       image.onload = () => {
-        this.grid = { msg: m, image };
+        this.grid = {msg: m, image};
         this.host.requestRender();
       };
       image.src = `data:image/png;base64,${m.png}`;
@@ -137,7 +144,8 @@ export class Live {
   follow() {
     const v = this.host.view;
     const [sx, sy] = v.toScreen(this.pose.x, this.pose.y);
-    if (sx < v.width / 4 || sx > (3 * v.width) / 4 || sy < v.height / 4 || sy > (3 * v.height) / 4) v.centreOn(this.pose.x, this.pose.y);
+    if (sx < v.width / 4 || sx > (3 * v.width) / 4 || sy < v.height / 4 || sy > (3 * v.height) / 4)
+      v.centreOn(this.pose.x, this.pose.y);
   }
 
   // The visible lines from the current estimate, at most twice a second, one request at a time.
@@ -150,7 +158,7 @@ export class Live {
       const r = await api.visible(this.pose.x.toFixed(3), this.pose.y.toFixed(3));
       this.visible = r.segments || [];
     } catch {
-      this.visible = []; // no map served, or the estimate is outside it: nothing to draw
+      this.visible = [];  // no map served, or the estimate is outside it: nothing to draw
     } finally {
       this.visibleBusy = false;
     }
@@ -161,7 +169,7 @@ export class Live {
     view.apply(ctx, dpr);
     const px = 1 / view.scale;
     if (this.grid && $('show-grid').checked) {
-      const { msg, image } = this.grid;
+      const {msg, image} = this.grid;
       ctx.save();
       ctx.translate(msg.pose.x, msg.pose.y);
       ctx.rotate(msg.pose.theta);
@@ -227,7 +235,7 @@ export class Live {
       ctx.lineWidth = 1.5 * px;
       ctx.stroke();
     }
-    const s = Math.max(10 * px, 0.8); // the marker: at least 10 px, at least robot-sized
+    const s = Math.max(10 * px, 0.8);  // the marker: at least 10 px, at least robot-sized
     const c = Math.cos(m.theta), n = Math.sin(m.theta);
     ctx.beginPath();
     ctx.moveTo(m.x + c * 1.6 * s, m.y + n * 1.6 * s);

@@ -1,10 +1,10 @@
 // Entry point: loads the server's info and map, builds the editor and the live view, switches tabs, and
 // exposes the state tests read as window.__lineloc.
-import { api, setToken } from './api.js';
-import { Editor } from './editor.js';
-import { errorText, initErrorPanel, showError } from './errors.js';
-import { Live } from './live.js';
-import { MapModel } from './map_model.js';
+import {api, setToken} from './api.js';
+import {Editor} from './editor.js';
+import {errorText, initErrorPanel, showError} from './errors.js';
+import {Live} from './live.js';
+import {MapModel} from './map_model.js';
 
 const $ = (id) => document.getElementById(id);
 const model = new MapModel();
@@ -29,15 +29,21 @@ $('tab-editor').addEventListener('click', () => showTab('editor'));
 $('tab-live').addEventListener('click', () => showTab('live'));
 $('token').addEventListener('change', (e) => setToken(e.target.value));
 
-const state = { ready: false, info: null, mapLoaded: false };
+const state = {
+  ready: false,
+  info: null,
+  mapLoaded: false
+};
 
 async function init() {
   try {
     state.info = await api.info();
     const i = state.info;
-    $('server-info').textContent = `lineloc ${i.release} · map ${i.map_file ?? '(none)'}${i.read_only ? ' · read-only' : ''}`;
+    $('server-info').textContent =
+        `lineloc ${i.release} · map ${i.map_file ?? '(none)'}${i.read_only ? ' · read-only' : ''}`;
     $('token-box').hidden = !i.token_required;
-    if (i.read_only) for (const id of ['save', 'import-file', 'set-pose-mode', 'global']) $(id).disabled = true;
+    if (i.read_only)
+      for (const id of ['save', 'import-file', 'set-pose-mode', 'global']) $(id).disabled = true;
   } catch (e) {
     showError(errorText(e, 'Server info'));
   }
@@ -46,7 +52,7 @@ async function init() {
     state.mapLoaded = true;
   } catch (e) {
     if (e.status !== 404) showError(errorText(e, 'Loading the map'));
-    model.load(null); // no map yet: the editor starts empty, the first save creates the file
+    model.load(null);  // no map yet: the editor starts empty, the first save creates the file
   }
   editor.fit();
   live.fit();
@@ -54,5 +60,11 @@ async function init() {
   state.ready = true;
 }
 
-window.__lineloc = { model, editor, live, state, showTab };
+window.__lineloc = {
+  model,
+  editor,
+  live,
+  state,
+  showTab
+};
 init();

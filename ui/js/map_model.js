@@ -5,10 +5,10 @@ const clone = (v) => JSON.parse(JSON.stringify(v));
 
 export class MapModel {
   constructor() {
-    this.map = { lineloc_map: 1, segments: [], polygons: [] };
+    this.map = {lineloc_map: 1, segments: [], polygons: []};
     this.undoStack = [];
     this.redoStack = [];
-    this.version = 0; // bumped on every change; renderers rebuild their caches when it moves
+    this.version = 0;  // bumped on every change; renderers rebuild their caches when it moves
     this.listeners = [];
   }
 
@@ -31,7 +31,7 @@ export class MapModel {
 
   // Replaces the whole map as one undoable edit (import).
   replace(map) {
-    this.run([{ op: 'whole', value: normalise(map) }]);
+    this.run([{op: 'whole', value: normalise(map)}]);
   }
 
   get segments() {
@@ -43,31 +43,31 @@ export class MapModel {
   }
 
   setPolygon(i, poly) {
-    this.run([{ op: 'set', kind: 'polygons', index: i, value: poly }]);
+    this.run([{op: 'set', kind: 'polygons', index: i, value: poly}]);
   }
 
   setSegment(i, seg) {
-    this.run([{ op: 'set', kind: 'segments', index: i, value: seg }]);
+    this.run([{op: 'set', kind: 'segments', index: i, value: seg}]);
   }
 
   addPolygon(poly) {
-    this.run([{ op: 'insert', kind: 'polygons', index: this.map.polygons.length, value: poly }]);
+    this.run([{op: 'insert', kind: 'polygons', index: this.map.polygons.length, value: poly}]);
   }
 
   addSegment(seg) {
-    this.run([{ op: 'insert', kind: 'segments', index: this.map.segments.length, value: seg }]);
+    this.run([{op: 'insert', kind: 'segments', index: this.map.segments.length, value: seg}]);
   }
 
   remove(kind, i) {
-    this.run([{ op: 'remove', kind, index: i }]);
+    this.run([{op: 'remove', kind, index: i}]);
   }
 
   // A segment split at a point becomes two: the first replaces it, the second follows it.
   splitSegment(i, x, y) {
     const [x1, y1, x2, y2] = this.map.segments[i];
     this.run([
-      { op: 'set', kind: 'segments', index: i, value: [x1, y1, x, y] },
-      { op: 'insert', kind: 'segments', index: i + 1, value: [x, y, x2, y2] },
+      {op: 'set', kind: 'segments', index: i, value: [x1, y1, x, y]},
+      {op: 'insert', kind: 'segments', index: i + 1, value: [x, y, x2, y2]},
     ]);
   }
 
@@ -85,27 +85,31 @@ export class MapModel {
     if (o.op === 'whole') {
       const old = this.map;
       this.map = o.value;
-      return { ...o, old };
+      return {...o, old};
     }
     const list = this.map[o.kind];
     if (o.op === 'set') {
       const old = list[o.index];
       list[o.index] = o.value;
-      return { ...o, old };
+      return {...o, old};
     }
     if (o.op === 'insert') {
       list.splice(o.index, 0, o.value);
       return o;
     }
     const [old] = list.splice(o.index, 1);
-    return { ...o, old };
+    return {...o, old};
   }
 
   revert(o) {
-    if (o.op === 'whole') this.map = o.old;
-    else if (o.op === 'set') this.map[o.kind][o.index] = o.old;
-    else if (o.op === 'insert') this.map[o.kind].splice(o.index, 1);
-    else this.map[o.kind].splice(o.index, 0, o.old);
+    if (o.op === 'whole')
+      this.map = o.old;
+    else if (o.op === 'set')
+      this.map[o.kind][o.index] = o.old;
+    else if (o.op === 'insert')
+      this.map[o.kind].splice(o.index, 1);
+    else
+      this.map[o.kind].splice(o.index, 0, o.old);
   }
 
   undo() {
@@ -131,13 +135,13 @@ export class MapModel {
   // instead of JSON.stringify silently turning them into null.
   toText() {
     return JSON.stringify(this.map, (k, v) => (typeof v === 'number' && !Number.isFinite(v) ? `@@${v}@@` : v))
-      .replace(/"@@NaN@@"/g, '.nan')
-      .replace(/"@@Infinity@@"/g, '.inf')
-      .replace(/"@@-Infinity@@"/g, '-.inf');
+        .replace(/"@@NaN@@"/g, '.nan')
+        .replace(/"@@Infinity@@"/g, '.inf')
+        .replace(/"@@-Infinity@@"/g, '-.inf');
   }
 
   bounds() {
-    const b = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
+    const b = {minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity};
     const add = (x, y) => {
       if (x < b.minX) b.minX = x;
       if (x > b.maxX) b.maxX = x;
@@ -148,7 +152,8 @@ export class MapModel {
       add(s[0], s[1]);
       add(s[2], s[3]);
     }
-    for (const p of this.map.polygons) for (const q of p.points) add(q[0], q[1]);
+    for (const p of this.map.polygons)
+      for (const q of p.points) add(q[0], q[1]);
     return b.maxX >= b.minX ? b : null;
   }
 }
@@ -161,4 +166,4 @@ function normalise(map) {
   return m;
 }
 
-export { clone };
+export {clone};

@@ -4,8 +4,8 @@
 // While the user drags or zooms, the last full rendering is reused as a bitmap (scaled and shifted).
 // Zoomed out, each bucket is stroked from a simplified copy (vertices closer than about a pixel to the last
 // kept one dropped; levels of 2^k metres, built on first use), so a whole city costs what the screen shows.
-const GRID = 48; // buckets per side of the map's extent
-const LOD_PIXELS = 0.7; // the simplification tolerance, in screen pixels
+const GRID = 48;         // buckets per side of the map's extent
+const LOD_PIXELS = 0.7;  // the simplification tolerance, in screen pixels
 
 function simplifiedPath(polys, tol) {
   const path = new Path2D();
@@ -21,7 +21,7 @@ function simplifiedPath(polys, tol) {
       ly = y;
       kept++;
     }
-    if (kept === 1) path.lineTo(lx + tol * 0.5, ly); // smaller than a pixel: a dot
+    if (kept === 1) path.lineTo(lx + tol * 0.5, ly);  // smaller than a pixel: a dot
     path.closePath();
   }
   return path;
@@ -35,13 +35,13 @@ export class MapRenderer {
     this.layer = document.createElement('canvas');
     this.layerView = null;
     this.layerVersion = -1;
-    this.lastDrawnPolygons = 0; // polygons in the buckets stroked by the last full rendering, for tests
-    this.style = { stroke: '#1f4f8a', fill: 'rgba(31,79,138,0.10)', segment: '#7a2d9c', width: 1.4 };
+    this.lastDrawnPolygons = 0;  // polygons in the buckets stroked by the last full rendering, for tests
+    this.style = {stroke: '#1f4f8a', fill: 'rgba(31,79,138,0.10)', segment: '#7a2d9c', width: 1.4};
   }
 
   build() {
-    const { polygons, segments } = this.model.map;
-    const box = this.model.bounds() || { minX: 0, minY: 0, maxX: 1, maxY: 1 };
+    const {polygons, segments} = this.model.map;
+    const box = this.model.bounds() || {minX: 0, minY: 0, maxX: 1, maxY: 1};
     const w = Math.max(box.maxX - box.minX, 1e-6) / GRID;
     const h = Math.max(box.maxY - box.minY, 1e-6) / GRID;
     const cells = new Map();
@@ -51,7 +51,18 @@ export class MapRenderer {
       const key = j * GRID + i;
       let c = cells.get(key);
       if (!c) {
-        c = { path: new Path2D(), segs: new Path2D(), rings: [], lod: new Map(), minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity, polygons: 0, segments: 0 };
+        c = {
+          path: new Path2D(),
+          segs: new Path2D(),
+          rings: [],
+          lod: new Map(),
+          minX: Infinity,
+          minY: Infinity,
+          maxX: -Infinity,
+          maxY: -Infinity,
+          polygons: 0,
+          segments: 0
+        };
         cells.set(key, c);
       }
       return c;
@@ -104,9 +115,9 @@ export class MapRenderer {
     ctx.fillStyle = this.style.fill;
     ctx.strokeStyle = this.style.stroke;
     let drawn = 0;
-    const fill = view.scale > 1; // filling a whole city costs more than it shows
+    const fill = view.scale > 1;  // filling a whole city costs more than it shows
     const level = Math.floor(Math.log2(LOD_PIXELS / view.scale));
-    const tol = level >= -3 ? 2 ** level : 0; // full detail below 1/8 m
+    const tol = level >= -3 ? 2 ** level : 0;  // full detail below 1/8 m
     for (const c of this.buckets) {
       if (c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY) continue;
       if (c.polygons) {
@@ -122,7 +133,8 @@ export class MapRenderer {
     }
     ctx.strokeStyle = this.style.segment;
     for (const c of this.buckets) {
-      if (!c.segments || c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY) continue;
+      if (!c.segments || c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY)
+        continue;
       ctx.stroke(c.segs);
     }
     this.layerView = view.copy();
@@ -133,7 +145,8 @@ export class MapRenderer {
   // Draws the map into ctx (device pixels, identity transform). `interacting`: reuse the last layer.
   draw(ctx, view, dpr, interacting) {
     const fresh = this.layerVersion === this.model.version && view.equals(this.layerView);
-    if (!fresh && !(interacting && this.layerView && this.layerVersion === this.model.version)) this.renderLayer(view, dpr);
+    if (!fresh && !(interacting && this.layerView && this.layerVersion === this.model.version))
+      this.renderLayer(view, dpr);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     if (view.equals(this.layerView)) {
       ctx.drawImage(this.layer, 0, 0);

@@ -1,8 +1,10 @@
 // Snapping of a cursor position (map metres) to the map's endpoints and vertices, and to right angles
-// relative to the previous edge being drawn. The tolerance is in screen pixels, so it feels the same at any zoom.
+// relative to the previous edge being drawn. The tolerance is in screen pixels, so it feels the same at any
+// zoom.
 const TOLERANCE_PX = 9;
 
-export function snapPoint(model, view, x, y, { vertices = true, rightAngle = false, chain = [], exclude = null } = {}) {
+export function snapPoint(
+    model, view, x, y, {vertices = true, rightAngle = false, chain = [], exclude = null} = {}) {
   const tol = TOLERANCE_PX / view.scale;
   if (vertices) {
     let best = null;
@@ -12,7 +14,7 @@ export function snapPoint(model, view, x, y, { vertices = true, rightAngle = fal
       const d = Math.hypot(px - x, py - y);
       if (d < bestD) {
         bestD = d;
-        best = { x: px, y: py, snapped: what };
+        best = {x: px, y: py, snapped: what};
       }
     };
     model.segments.forEach((s, i) => {
@@ -23,7 +25,7 @@ export function snapPoint(model, view, x, y, { vertices = true, rightAngle = fal
     model.polygons.forEach((p, i) => {
       if (exclude && exclude.kind === 'polygons' && exclude.index === i) return;
       const q0 = p.points[0];
-      if (!q0 || Math.abs(q0[0] - x) > vb.maxX - vb.minX) return; // far away: skip its vertices cheaply
+      if (!q0 || Math.abs(q0[0] - x) > vb.maxX - vb.minX) return;  // far away: skip its vertices cheaply
       for (const q of p.points) consider(q[0], q[1], 'vertex');
     });
     for (const q of chain) consider(q[0], q[1], 'vertex');
@@ -43,13 +45,13 @@ export function snapPoint(model, view, x, y, { vertices = true, rightAngle = fal
       if (Math.abs(cos) < 0.14) {
         const nx = -uy / ul, ny = ux / ul;
         const along = dx * nx + dy * ny;
-        return { x: bx + along * nx, y: by + along * ny, snapped: 'right angle' };
+        return {x: bx + along * nx, y: by + along * ny, snapped: 'right angle'};
       }
       if (Math.abs(cos) > 0.99) {
         const along = (dx * ux + dy * uy) / ul;
-        return { x: bx + (along * ux) / ul, y: by + (along * uy) / ul, snapped: 'straight' };
+        return {x: bx + (along * ux) / ul, y: by + (along * uy) / ul, snapped: 'straight'};
       }
     }
   }
-  return { x, y, snapped: null };
+  return {x, y, snapped: null};
 }

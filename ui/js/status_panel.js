@@ -32,9 +32,10 @@ export function showStatus(status) {
     });
     body.appendChild(tr);
   }
-  $('live-scans').textContent =
-    `profile ${status.profile ?? '-'}, state ${status.state ?? '-'}, scans ${status.scans ?? '-'} (abandoned ${status.scans_abandoned ?? 0}), ` +
-    `last scan ${fmt(status.last_scan_duration_s, 2)} s, ${status.converged ? 'converged' : 'not converged'}`;
+  $('live-scans').textContent = `profile ${status.profile ?? '-'}, state ${status.state ?? '-'}, scans ${
+                                    status.scans ?? '-'} (abandoned ${status.scans_abandoned ?? 0}), ` +
+      `last scan ${fmt(status.last_scan_duration_s, 2)} s, ${
+                                    status.converged ? 'converged' : 'not converged'}`;
 }
 
 function fmt(v, digits) {

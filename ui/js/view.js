@@ -4,7 +4,7 @@ export class View {
   constructor() {
     this.cx = 0;
     this.cy = 0;
-    this.scale = 1; // CSS pixels per metre
+    this.scale = 1;  // CSS pixels per metre
     this.width = 1;
     this.height = 1;
   }
@@ -53,13 +53,15 @@ export class View {
   // The canvas transform for drawing in map coordinates (device pixels = CSS pixels * dpr).
   apply(ctx, dpr) {
     const s = this.scale * dpr;
-    ctx.setTransform(s, 0, 0, -s, (this.width / 2 - this.cx * this.scale) * dpr, (this.height / 2 + this.cy * this.scale) * dpr);
+    ctx.setTransform(
+        s, 0, 0, -s, (this.width / 2 - this.cx * this.scale) * dpr,
+        (this.height / 2 + this.cy * this.scale) * dpr);
   }
 
   visibleBox() {
     const [x0, y0] = this.toMap(0, this.height);
     const [x1, y1] = this.toMap(this.width, 0);
-    return { minX: x0, minY: y0, maxX: x1, maxY: y1 };
+    return {minX: x0, minY: y0, maxX: x1, maxY: y1};
   }
 
   copy() {
@@ -69,7 +71,8 @@ export class View {
   }
 
   equals(o) {
-    return o && o.cx === this.cx && o.cy === this.cy && o.scale === this.scale && o.width === this.width && o.height === this.height;
+    return o && o.cx === this.cx && o.cy === this.cy && o.scale === this.scale && o.width === this.width &&
+        o.height === this.height;
   }
 }
 
@@ -93,5 +96,5 @@ export function drawScaleBar(canvas, scale) {
   ctx.stroke();
   ctx.fillStyle = '#222';
   ctx.font = '11px system-ui';
-  ctx.fillText(len >= 1000 ? `${len / 1000} km` : `${+len.toPrecision(3)} m`, 8 + px, 19);
+  ctx.fillText(len >= 1000 ? `${len / 1000} km` : `${+ len.toPrecision(3)} m`, 8 + px, 19);
 }
