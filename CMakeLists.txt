@@ -42,6 +42,10 @@ find_path(OSMIUM_INCLUDE_DIR osmium/osm.hpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DC1394 REQUIRED IMPORTED_TARGET libdc1394-2)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+# cpp-httplib for `lineloc ui` (tools/ui/) only. Debian builds it as a small shared library whose flags
+# (OpenSSL, zlib, brotli support) change the header's types, so its pkg-config flags are used as they are.
+find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 include_directories(${PROJECT_SOURCE_DIR})
 
@@ -79,8 +83,10 @@ list(FILTER TOOLS_SOURCES EXCLUDE REGEX ".*/tools/main\\.cpp$")
 add_library(lineloc_tools STATIC ${TOOLS_SOURCES})
 target_link_libraries(lineloc_tools PUBLIC lineloc_drivers_sim lineloc_drivers lineloc_sim lineloc_core CLI11::CLI11
                       Threads::Threads)
+target_link_libraries(lineloc_tools PRIVATE PkgConfig::HTTPLIB)
 target_compile_definitions(lineloc_tools PUBLIC LINELOC_VERSION="${PROJECT_VERSION}"
-                           LINELOC_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config")
+                           LINELOC_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/config"
+                           LINELOC_SOURCE_UI="${PROJECT_SOURCE_DIR}/ui")
 # The installed data folder, for binaries run away from this source tree (tools/default_paths.hpp). On this one
 # file only, so that a change of CMAKE_INSTALL_PREFIX recompiles one file.
 set_property(SOURCE tools/default_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS

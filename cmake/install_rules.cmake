@@ -63,6 +63,8 @@ foreach(profile hardware sim replay)
     install(FILES "config/${profile}.yaml" DESTINATION "${LINELOC_DATA_INSTALL_DIR}")
   endif()
 endforeach()
+# The browser interface's files (`lineloc ui`, tools/default_paths.hpp: <datadir>/lineloc/ui).
+install(DIRECTORY ui/ DESTINATION "${LINELOC_DATA_INSTALL_DIR}/ui")
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The .deb. Depends come from dpkg-shlibdeps on the installed binaries (Debian 12's runtime libraries),

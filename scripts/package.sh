@@ -41,6 +41,7 @@ expected=(
   usr/lib/sysusers.d/lineloc.conf usr/lib/tmpfiles.d/lineloc.conf usr/lib/modules-load.d/lineloc.conf
   usr/share/lineloc/maps/campus.yaml usr/share/lineloc/cameras/xb3_sim.yaml
   usr/share/lineloc/classifier/camvid.yaml usr/share/lineloc/classifier/README.md
+  usr/share/lineloc/ui/index.html
   usr/share/doc/lineloc/README.md
 )
 [[ " ${targets[*]} " == *" linelocd "* ]] && expected+=(usr/bin/linelocd)

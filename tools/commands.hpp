@@ -27,6 +27,7 @@ void register_classify_command(CLI::App& app, CommandContext& ctx);          // 
 void register_eval_classifier_command(CLI::App& app, CommandContext& ctx);   // eval-classifier
 void register_export_views_command(CLI::App& app, CommandContext& ctx);      // export-views (training views)
 void register_calibrate_command(CLI::App& app, CommandContext& ctx);         // calibrate (chessboard stereo)
+void register_ui_command(CLI::App& app, CommandContext& ctx);                // ui (browser interface server)
 void register_socket_commands(CLI::App& app,
                               CommandContext& ctx);  // pose | watch | status | set-pose | global
 

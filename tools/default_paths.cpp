@@ -28,4 +28,13 @@ std::filesystem::path default_sim_camera_path() { return default_data_path("came
 std::filesystem::path default_classifier_path() { return default_data_path("classifier/camvid.yaml"); }
 std::filesystem::path default_sim_classifier_path() { return default_data_path("classifier/sim.yaml"); }
 
+DataDirs default_ui_dirs() {
+  DataDirs dirs{std::nullopt, LINELOC_SOURCE_UI, std::filesystem::path(LINELOC_INSTALLED_DATA) / "ui"};
+  if (const char* dir = std::getenv("LINELOC_UI_DIR"); dir != nullptr && *dir != '\0')
+    dirs.override_dir = dir;
+  return dirs;
+}
+
+std::filesystem::path default_ui_dir() { return resolve_data_dir(default_ui_dirs()); }
+
 }  // namespace lineloc::tools

@@ -29,4 +29,9 @@ std::filesystem::path default_sim_camera_path();      // cameras/xb3_sim.yaml
 std::filesystem::path default_classifier_path();      // classifier/camvid.yaml (real images)
 std::filesystem::path default_sim_classifier_path();  // classifier/sim.yaml (rendered images)
 
+// The browser interface's files (`lineloc ui`): LINELOC_UI_DIR when set; else the source tree's ui/ when it
+// exists; else <datadir>/lineloc/ui (/usr/share/lineloc/ui in the .deb).
+DataDirs default_ui_dirs();
+std::filesystem::path default_ui_dir();
+
 }  // namespace lineloc::tools

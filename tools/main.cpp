@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   lineloc::tools::register_export_views_command(app, ctx);
   lineloc::tools::register_calibrate_command(app, ctx);
   lineloc::tools::register_socket_commands(app, ctx);
+  lineloc::tools::register_ui_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

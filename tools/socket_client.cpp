@@ -69,6 +69,7 @@ Result<SocketClient> SocketClient::connect(const std::string& path) {
                  std::to_string(protocol::kProtoMajor) + ".x"};
   }
   client.version_ = *version;
+  client.version_line_ = raw;
   return client;
 }
 
@@ -76,14 +77,20 @@ SocketClient::SocketClient(SocketClient&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)),
       path_(std::move(other.path_)),
       buffer_(std::move(other.buffer_)),
-      version_(std::move(other.version_)) {}
+      version_(std::move(other.version_)),
+      version_line_(std::move(other.version_line_)) {}
 
 SocketClient::~SocketClient() {
   if (fd_ >= 0) ::close(fd_);
 }
 
 Status SocketClient::send(const protocol::Request& request) {
-  const std::string line = protocol::encode_request(request);
+  return send_line(protocol::encode_request(request));
+}
+
+Status SocketClient::send_line(std::string_view text) {
+  std::string line(text);
+  if (line.empty() || line.back() != '\n') line += '\n';
   std::size_t done = 0;
   while (done < line.size()) {
     const ssize_t n = ::send(fd_, line.data() + done, line.size() - done, MSG_NOSIGNAL);
@@ -95,21 +102,28 @@ Status SocketClient::send(const protocol::Request& request) {
 }
 
 Result<std::string> SocketClient::read_line(int timeout_ms) {
+  auto line = try_read_line(timeout_ms);
+  if (!line) return line.error();
+  if (!*line)
+    return Error{"linelocd at " + path_ + " did not answer within " + std::to_string(timeout_ms) + " ms"};
+  return std::move(**line);
+}
+
+Result<std::optional<std::string>> SocketClient::try_read_line(int timeout_ms) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms < 0 ? 0 : timeout_ms);
   for (;;) {
     if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
       std::string line = buffer_.substr(0, nl);
       buffer_.erase(0, nl + 1);
-      return line;
+      return std::optional<std::string>(std::move(line));
     }
     if (buffer_.size() > kMaxServerLine) return Error{"a line from " + path_ + " is longer than 1 MB"};
     int wait = -1;
     if (timeout_ms >= 0) {
       wait = static_cast<int>(
           std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count());
-      if (wait <= 0)
-        return Error{"linelocd at " + path_ + " did not answer within " + std::to_string(timeout_ms) + " ms"};
+      if (wait <= 0) return std::optional<std::string>();
     }
     pollfd p{fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, wait);

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/common/result.hpp"
 #include "core/protocol/codec.hpp"
@@ -32,9 +33,16 @@ class SocketClient {
   bool closed() const { return closed_; }
 
   Status send(const protocol::Request& request);
+  // Sends one request line as it is (a '\n' is appended): for fields this build's codec does not know yet,
+  // such as the v1.1 watch options of `lineloc ui`, which a v1.0 daemon ignores.
+  Status send_line(std::string_view line);
+  // The VERSION line exactly as the daemon sent it (without '\n').
+  const std::string& version_line() const { return version_line_; }
   // The next line (without '\n'). timeout_ms < 0 waits for ever. Errors: the daemon closed the connection,
   // the timeout passed, the socket failed.
   Result<std::string> read_line(int timeout_ms);
+  // Like read_line, but a timeout is not an error: nullopt when no whole line came within timeout_ms.
+  Result<std::optional<std::string>> try_read_line(int timeout_ms);
   // The next line parsed; `raw` receives the line itself.
   Result<protocol::ServerMessage> read_message(int timeout_ms, std::string* raw = nullptr);
 
@@ -45,6 +53,7 @@ class SocketClient {
   std::string buffer_;
   bool closed_ = false;
   protocol::VersionMessage version_;
+  std::string version_line_;
 };
 
 }  // namespace lineloc::tools
