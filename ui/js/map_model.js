@@ -130,14 +130,22 @@ export class MapModel {
     return true;
   }
 
-  // Map v1 text for PUT /api/map. Non-finite numbers (a NaN typed into a field) are written as YAML's
-  // .nan / .inf, which the server's map parser reads and refuses with a message naming the element,
-  // instead of JSON.stringify silently turning them into null.
+  // Map v1 text for PUT /api/map: JSON. A non-finite number (a NaN typed into a field) cannot be JSON
+  // (JSON.stringify would silently make it null), so then the text is YAML flow instead, with .nan / .inf,
+  // which the server's map parser reads and refuses with a message naming the element. The leading
+  // comment makes the server read it as YAML.
   toText() {
-    return JSON.stringify(this.map, (k, v) => (typeof v === 'number' && !Number.isFinite(v) ? `@@${v}@@` : v))
-        .replace(/"@@NaN@@"/g, '.nan')
-        .replace(/"@@Infinity@@"/g, '.inf')
-        .replace(/"@@-Infinity@@"/g, '-.inf');
+    let nonFinite = false;
+    const text = JSON.stringify(this.map, (k, v) => {
+      if (typeof v !== 'number' || Number.isFinite(v)) return v;
+      nonFinite = true;
+      return `@@${v}@@`;
+    });
+    if (!nonFinite) return text;
+    const flow = text.replace(/"@@NaN@@"/g, '.nan')
+                     .replace(/"@@Infinity@@"/g, '.inf')
+                     .replace(/"@@-Infinity@@"/g, '-.inf');
+    return `# lineloc map v1 (YAML flow: it holds a non-finite number)\n${flow}`;
   }
 
   bounds() {
