@@ -132,7 +132,7 @@ export class Live {
     } else if (m.class === 'GRID') {
       const image = new Image();
       image.onload = () => {
-        this.grid = {msg: m, image};
+        this.grid = {msg: m, image: tintGrid(image)};
         this.host.requestRender();
       };
       image.src = `data:image/png;base64,${m.png}`;
@@ -175,7 +175,7 @@ export class Live {
       ctx.rotate(msg.pose.theta);
       // Pixel (col, row) covers robot-frame (OX + col*C .. , OY - row*C ..): x forward, rows going -y.
       ctx.transform(msg.cell, 0, 0, -msg.cell, msg.origin[0], msg.origin[1]);
-      ctx.globalAlpha = 0.55;
+      ctx.globalAlpha = 0.85;
       ctx.imageSmoothingEnabled = false;
       ctx.drawImage(image, 0, 0, msg.width, msg.height);
       ctx.restore();
@@ -246,4 +246,25 @@ export class Live {
     ctx.fillStyle = m.converged ? '#0d47a1' : '#e65100';
     ctx.fill();
   }
+}
+
+// The grid's grey levels (smoothed votes / max) as the alpha of one colour, so the map shows through where
+// there are no votes.
+function tintGrid(image) {
+  const c = document.createElement('canvas');
+  c.width = image.naturalWidth;
+  c.height = image.naturalHeight;
+  const g = c.getContext('2d');
+  g.drawImage(image, 0, 0);
+  const px = g.getImageData(0, 0, c.width, c.height);
+  const d = px.data;
+  for (let k = 0; k < d.length; k += 4) {
+    const v = d[k];
+    d[k] = 0;
+    d[k + 1] = 150;
+    d[k + 2] = 70;
+    d[k + 3] = v;
+  }
+  g.putImageData(px, 0, 0);
+  return c;
 }
