@@ -306,6 +306,7 @@ export class Editor {
   async save() {
     try {
       const r = await api.putMap(this.model.toText());
+      if (this.onSaved) this.onSaved();
       clearError();
       this.errorElement = null;
       $('editor-message').textContent =

@@ -125,6 +125,10 @@ export class Live {
       showStatus(m);
     } else if (m.class === 'UI') {
       showDaemon(m.daemon, m.detail);
+      if (m.daemon !== 'connected') {
+        this.status = null;  // the last STATUS is stale now: no driver is shown as ok
+        showStatus({drivers: []});
+      }
     } else if (m.class === 'VERSION') {
       showDaemon('connected', `release ${m.release}, protocol ${m.proto_major}.${m.proto_minor}`);
     } else if (m.class === 'PARTICLES') {

@@ -10,7 +10,10 @@ const $ = (id) => document.getElementById(id);
 const model = new MapModel();
 initErrorPanel();
 const editor = new Editor(model);
-const live = new Live(model);
+// The live view draws the map the server serves (its visible lines come from it), not the unsaved edits.
+const servedModel = new MapModel();
+const live = new Live(servedModel);
+editor.onSaved = () => servedModel.load(model.map);
 
 function showTab(name) {
   $('editor').hidden = name !== 'editor';
@@ -49,6 +52,7 @@ async function init() {
   }
   try {
     model.load(await api.getMap());
+    servedModel.load(model.map);
     state.mapLoaded = true;
   } catch (e) {
     if (e.status !== 404) showError(errorText(e, 'Loading the map'));
@@ -62,6 +66,7 @@ async function init() {
 
 window.__lineloc = {
   model,
+  servedModel,
   editor,
   live,
   state,
