@@ -145,17 +145,33 @@ export class MapRenderer {
   // Draws the map into ctx (device pixels, identity transform). `interacting`: reuse the last layer.
   draw(ctx, view, dpr, interacting) {
     const fresh = this.layerVersion === this.model.version && view.equals(this.layerView);
-    if (!fresh && !(interacting && this.layerView && this.layerVersion === this.model.version))
-      this.renderLayer(view, dpr);
+    const reusable = interacting && this.layerView && this.layerVersion === this.model.version &&
+        this.layerView.width === view.width && this.layerView.height === view.height && this.layerFits(view);
+    if (!fresh && !reusable) this.renderLayer(view, dpr);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     if (view.equals(this.layerView)) {
       ctx.drawImage(this.layer, 0, 0);
       return;
     }
     // The layer was rendered for layerView: map it to the current view (scale and shift only).
-    const lv = this.layerView;
-    const k = view.scale / lv.scale;
-    const [ox, oy] = view.toScreen(lv.cx - lv.width / 2 / lv.scale, lv.cy + lv.height / 2 / lv.scale);
+    const {k, ox, oy} = this.layerPlacement(view);
     ctx.drawImage(this.layer, ox * dpr, oy * dpr, this.layer.width * k, this.layer.height * k);
+  }
+
+  // Where the last layer lands in `view` (CSS pixels) and at what scale.
+  layerPlacement(view) {
+    const lv = this.layerView;
+    const [ox, oy] = view.toScreen(lv.cx - lv.width / 2 / lv.scale, lv.cy + lv.height / 2 / lv.scale);
+    return {k: view.scale / lv.scale, ox, oy};
+  }
+
+  // The last layer may stand in during a drag while it covers most of the view and is not blurred by more
+  // than 2x zoom; past that one full rendering brings the edges and the detail back.
+  layerFits(view) {
+    const {k, ox, oy} = this.layerPlacement(view);
+    if (k > 2 || k < 0.5) return false;
+    const w = Math.max(0, Math.min(view.width, ox + view.width * k) - Math.max(0, ox));
+    const h = Math.max(0, Math.min(view.height, oy + view.height * k) - Math.max(0, oy));
+    return (w * h) / (view.width * view.height) > 0.75;
   }
 }
