@@ -9,7 +9,6 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdc1394-dev libusb-1.0-0-dev libsystemd-dev clang
   libcpp-httplib-dev  # lineloc ui (tools/ui/): the browser interface's HTTP server
-  curl  # tests/integration/ui_api.sh
   python3  # tests/integration: the socket clients (standard library only)
   dpkg-dev file systemd  # scripts/package.sh: dpkg-shlibdeps (file finds the ELF files), systemd-analyze/sysusers/tmpfiles
 )
