@@ -73,9 +73,17 @@ void register_ui_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--port", options->port, "the TCP port (default 8321; 0: any free port, printed at start)");
   cmd->add_flag("--read-only", options->read_only,
                 "refuse every write (saving the map, importing, set-pose, global) with 403");
-  cmd->add_option("--token", options->token,
-                  "the token writes must carry in the X-Lineloc-Token header (16..128 of [A-Za-z0-9._~-]); "
-                  "default: a random one, printed at start, when --bind is not loopback");
+  cmd->add_option(
+      "--token", options->token,
+      "the token writes must carry in the X-Lineloc-Token header (16..128 of [A-Za-z0-9._~-]); "
+      "default: a random one, printed at start, when --bind is not loopback. Given, it is needed on "
+      "loopback too");
+  cmd->footer(
+      "Files come from ui/ (the source tree's, else <datadir>/lineloc/ui; LINELOC_UI_DIR overrides). API: "
+      "GET "
+      "/api/info, GET|PUT /api/map, POST /api/import?origin=LAT,LON&bbox=S,W,N,E, GET "
+      "/api/visible?x=&y=&range=, "
+      "GET /api/live (server-sent events), POST /api/set_pose, POST /api/global (README, \"Browser UI\").");
   cmd->callback([options, &ctx] { ctx.exit_code = run_ui(*options); });
 }
 

@@ -59,7 +59,10 @@ void LiveRelay::set_state(bool connected, const std::string& detail, const std::
   version_line_ = version_line;
   if (line == state_line_) return;  // announce changes only: a retry that fails the same way is no news
   state_line_ = line;
-  for (const auto& q : subscribers_) q->push(line);
+  for (const auto& q : subscribers_) {
+    q->push(line);
+    if (!version_line.empty()) q->push(version_line);  // under the lock: new subscribers get it once too
+  }
 }
 
 bool LiveRelay::sleep_unless_stopped(int ms) {
@@ -81,7 +84,6 @@ void LiveRelay::run() {
               "linelocd " + v.release + " at " + socket_path_ + " (protocol " +
                   std::to_string(v.proto_major) + "." + std::to_string(v.proto_minor) + ")",
               client->version_line());
-    broadcast(client->version_line());
     std::string failure;
     if (Status s = client->send_line(kLiveWatchRequest); !s) failure = s.error().message;
     auto next_status = Clock::now();

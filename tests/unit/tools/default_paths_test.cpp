@@ -41,5 +41,18 @@ TEST(DefaultPaths, TheEnvironmentOverridesAndAnEmptyValueDoesNot) {
   }
 }
 
+TEST(DefaultPaths, TheUiFolderIsTheSourceTreesUiElseTheInstalledOne) {
+  const DataDirs dirs = default_ui_dirs();
+  EXPECT_EQ(dirs.source_dir.filename(), "ui");
+  EXPECT_EQ(dirs.installed_dir.filename(), "ui");
+  EXPECT_EQ(dirs.installed_dir.parent_path().filename(), "lineloc");  // <datadir>/lineloc/ui
+  const char* saved = std::getenv("LINELOC_UI_DIR");
+  if (saved == nullptr) {
+    // In a build, the source tree's ui/ exists (it holds at least index.html).
+    EXPECT_EQ(default_ui_dir(), dirs.source_dir);
+    EXPECT_TRUE(fs::is_regular_file(default_ui_dir() / "index.html"));
+  }
+}
+
 }  // namespace
 }  // namespace lineloc::tools
