@@ -8,9 +8,13 @@ packages=(
   libosmium2-dev libprotozero-dev zlib1g-dev libbz2-dev libexpat1-dev liblz4-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libdc1394-dev libusb-1.0-0-dev libsystemd-dev clang
+  libcpp-httplib-dev  # lineloc ui (tools/ui/): the browser interface's HTTP server
   python3  # tests/integration: the socket clients (standard library only)
+  chromium nodejs  # tests/e2e: the browser UI in headless chromium, driven by playwright-core from npm
   dpkg-dev file systemd  # scripts/package.sh: dpkg-shlibdeps (file finds the ELF files), systemd-analyze/sysusers/tmpfiles
 )
+# Debian's nodejs comes without npm (package npm); a nodejs from elsewhere (NodeSource) brings its own.
+command -v npm >/dev/null || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
