@@ -115,6 +115,9 @@ try:
                  "/..%2f..%2fetc/passwd", "/js/../../etc/passwd", "/%00index.html", "/.hidden"):
         st, j, data = request(port, "GET", path)
         check(st == 404 and b"root:" not in data and b"lineloc_map" not in data, "static %s -> %d" % (path, st))
+    for method, path, body in (("GET", "/api/map", None), ("PUT", "/api/map", json.dumps(edited))):
+        st, j, _ = request(port, method, path, body, {"Host": "rebound.example:%d" % port})
+        check(st == 403 and "Host" in j["error"], "loopback server, foreign Host: %s %s -> %d" % (method, path, st))
     check(digest(campus) == h0 and digest(campus + ".prev") == prev0, "map and .prev bytes unchanged")
 
     print("== import")

@@ -1,5 +1,6 @@
 #include "tools/ui/request_checks.hpp"
 
+#include <arpa/inet.h>
 #include <nlohmann/json.hpp>
 
 #include <charconv>
@@ -53,6 +54,21 @@ std::optional<Refusal> check_write(const WritePolicy& policy, const WriteHeaders
       return Refusal{401, "wrong X-Lineloc-Token (use the token lineloc ui printed at start)"};
   }
   return std::nullopt;
+}
+
+bool host_is_loopback(const std::string& host_header) {
+  std::string host = host_header;
+  if (!host.empty() && host.front() == '[') {
+    const auto close = host.find(']');
+    if (close == std::string::npos) return false;
+    const std::string rest = host.substr(close + 1);
+    if (!rest.empty() && rest.front() != ':') return false;
+    return host.substr(1, close - 1) == "::1";
+  }
+  if (const auto colon = host.find(':'); colon != std::string::npos) host = host.substr(0, colon);
+  if (host == "localhost") return true;
+  in_addr v4{};
+  return inet_pton(AF_INET, host.c_str(), &v4) == 1 && (ntohl(v4.s_addr) >> 24) == 127;
 }
 
 std::optional<double> parse_number(const std::string& text) {

@@ -39,6 +39,10 @@ struct WriteHeaders {
 // browser) or 401 (token missing or wrong; compared in constant time).
 std::optional<Refusal> check_write(const WritePolicy& policy, const WriteHeaders& headers);
 
+// True when a Host header names this machine: localhost, 127.x.y.z or [::1], with or without a port. A server
+// bound to loopback refuses other Host values, which is what a DNS-rebinding page would send.
+bool host_is_loopback(const std::string& host_header);
+
 // A whole-string finite number ("12", "-3.5e2"); nullopt otherwise.
 std::optional<double> parse_number(const std::string& text);
 

@@ -111,6 +111,17 @@ class Routes {
     server.Post("/api/set_pose", body_route(kMaxSmallBody, &Routes::set_pose));
     server.Post("/api/global", body_route(kMaxSmallBody, &Routes::global));
     server.Get("/.*", [this](const auto& req, auto& res) { static_file(req, res); });
+    if (config_.loopback) {
+      server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+        const std::string host = req.get_header_value("Host");
+        if (host_is_loopback(host)) return httplib::Server::HandlerResponse::Unhandled;
+        send_error(res, 403,
+                   "Host '" + host +
+                       "' is not this machine: a loopback server answers localhost, 127.x.y.z "
+                       "and [::1] only");
+        return httplib::Server::HandlerResponse::Handled;
+      });
+    }
     // Every error has a JSON body, also those the library makes itself (413, 404 of unknown methods).
     server.set_error_handler(
         httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {

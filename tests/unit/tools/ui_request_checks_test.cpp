@@ -38,6 +38,15 @@ TEST(UiWriteCheck, AnotherSitesPageMayNotWrite) {
   EXPECT_TRUE(check_write(kOpen, WriteHeaders{{}, std::string("http://127.0.0.1:8321"), {}}));
 }
 
+TEST(UiHost, OnlyLoopbackNamesPassOnALoopbackServer) {
+  for (const char* host :
+       {"localhost", "localhost:8321", "127.0.0.1", "127.0.0.1:8321", "127.1.2.3:80", "[::1]", "[::1]:8321"})
+    EXPECT_TRUE(host_is_loopback(host)) << host;
+  for (const char* host : {"", "evil.example", "evil.example:8321", "192.168.0.2:8321", "[::2]:8321",
+                           "[::1]x", "localhost.evil.example", "127.0.0.1.evil.example"})
+    EXPECT_FALSE(host_is_loopback(host)) << host;
+}
+
 TEST(UiNumbers, WholeFiniteNumbersOnly) {
   EXPECT_EQ(parse_number("12"), 12.0);
   EXPECT_EQ(parse_number("-3.5e2"), -350.0);
