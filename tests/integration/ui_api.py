@@ -8,6 +8,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 ap = argparse.ArgumentParser()
@@ -121,7 +122,7 @@ try:
     check(digest(campus) == h0 and digest(campus + ".prev") == prev0, "map and .prev bytes unchanged")
 
     print("== import")
-    temp_before = {d for d in os.listdir("/tmp") if d.startswith("lineloc-ui.")}
+    temp_before = {d for d in os.listdir(tempfile.gettempdir()) if d.startswith("lineloc-ui.")}
     geojson = {"type": "FeatureCollection", "features": [
         {"type": "Feature", "id": "b%d" % i, "properties": {"building": "yes", "height": 9},
          "geometry": {"type": "Polygon", "coordinates": [[[-77.08 + i * 1e-3, -12.05], [-77.0795 + i * 1e-3, -12.05],
@@ -140,7 +141,7 @@ try:
     else:
         print("skip the campus OSM import: %s is absent" % osm)
 
-    temp_after = {d for d in os.listdir("/tmp") if d.startswith("lineloc-ui.")}
+    temp_after = {d for d in os.listdir(tempfile.gettempdir()) if d.startswith("lineloc-ui.")}
     check(temp_after <= temp_before, "the uploads' private folders are removed")
 
     print("== live stream without a daemon")
@@ -200,6 +201,10 @@ try:
     os.makedirs(os.path.join(args.work, "state"), exist_ok=True)
     sock = os.path.join(args.work, "d.sock")
     live_ui, live_port, _ = start_ui(socket_path=sock)
+    # A browser that never reads its stream: the relay must go on serving the one that does.
+    stalled = http.client.HTTPConnection("127.0.0.1", live_port, timeout=60)
+    stalled.request("GET", "/api/live")
+    stalled_response = stalled.getresponse()
     c = http.client.HTTPConnection("127.0.0.1", live_port, timeout=60)
     c.request("GET", "/api/live")
     r = c.getresponse()
@@ -221,7 +226,7 @@ try:
             seen.setdefault(m["daemon"], m)
     check("absent" in seen and "connected" in seen, "UI events: absent, then connected")
     check("VERSION" in seen, "VERSION relayed: %s" % seen.get("VERSION"))
-    check("POSE" in seen and "x" in seen["POSE"], "POSE relayed: %s" % str(seen.get("POSE"))[:100])
+    check("POSE" in seen and "x" in seen["POSE"], "POSE relayed (beside a stream nobody reads): %s" % str(seen.get("POSE"))[:100])
     check("STATUS" in seen, "STATUS relayed (the relay asks every second)")
     st, j, _ = request(live_port, "POST", "/api/set_pose", '{"x":1,"y":2,"theta":0.5}')
     check(st == 200 and j == {"ok": True}, "POST /api/set_pose forwarded: %d %s" % (st, j))
@@ -236,6 +241,7 @@ try:
         gone = line.startswith("data: ") and '"daemon":"absent"' in line
     check(gone, "the stream says absent once the daemon stops")
     c.close()
+    stalled.close()
 finally:
     for p in procs:
         if p.poll() is None:
