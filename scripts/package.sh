@@ -69,7 +69,7 @@ grep 'ATE RMSE' "$scratch/demo.log" | head -1
 echo "== control"
 cat "$scratch/DEBIAN/control"
 depends="$(sed -n 's/^Depends: //p' "$scratch/DEBIAN/control")"
-for lib in systemd libopencv-core libyaml-cpp libdc1394 libusb-1.0; do
+for lib in systemd libopencv-core libyaml-cpp libdc1394 libusb-1.0 libcpp-httplib; do
   [[ "$depends" == *"$lib"* ]] || fail "Depends lacks $lib: $depends"
 done
 for script in postinst prerm postrm; do
