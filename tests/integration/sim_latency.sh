@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Issue 5, acceptance 2, on its own: starts linelocd with the shipped sim profile (renders and stereo keep
+# both cores busy during each sweep), waits for the socket, and measures CAN frame -> odom POSE latency at a
+# watching client for DURATION seconds (tests/integration/pose_latency.py; it asks for SCHED_FIFO 10).
+# Prints the distribution; exit 1 when p99 is above 2 ms. Not a CTest test: this shared machine is too noisy
+# to gate on, so BENCHMARKS.md quotes runs of it.
+# Usage: sim_latency.sh LINELOCD SOURCE_DIR [DURATION]   (default 45 s)
+set -euo pipefail
+linelocd="$1" src="$2" duration="${3:-45}"
+command -v python3 >/dev/null || { echo "sim_latency: python3 is needed"; exit 77; }
+work="$(mktemp -d /tmp/lineloc-sim-latency.XXXXXX)"
+pid=""
+cleanup() {
+  [ -n "$pid" ] && kill "$pid" 2>/dev/null && wait "$pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+mkdir -p "$work/state"
+"$linelocd" --config "$src/config/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" >"$work/daemon.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  [ -S "$work/l.sock" ] && break
+  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "sim_latency: linelocd died"; exit 1; }
+  sleep 0.1
+done
+sleep 3  # past the start-up (map, classifier, first odometry)
+echo "sim_latency: load $(cut -d' ' -f1-3 /proc/loadavg)"
+python3 "$src/tests/integration/pose_latency.py" "$work/l.sock" --duration "$duration"
