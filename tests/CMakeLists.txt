@@ -58,7 +58,7 @@ if(TEST integration.replay_soak)
   # `bash tests/integration/replay_soak.sh build/linelocd build/lineloc .` (BENCHMARKS.md).
   set_tests_properties(integration.replay_soak PROPERTIES ENVIRONMENT "SCANS=150")
 endif()
-foreach(real_time integration.sim_route integration.sim_faults)
+foreach(real_time integration.sim_route integration.sim_faults integration.record_replay)
   if(TEST ${real_time})
     # Real time: the route's stand times must hold a six-view sweep with renders, so nothing runs beside it.
     set_tests_properties(${real_time} PROPERTIES RUN_SERIAL TRUE)

@@ -21,7 +21,10 @@ Result<std::unique_ptr<SessionRecorder>> SessionRecorder::open(const fs::path& d
     fs::copy_file(camera_yaml, dir / "camera.yaml", fs::copy_options::overwrite_existing, ec);
     if (ec) return Error{"--record: cannot copy " + camera_yaml.string() + ": " + ec.message()};
   }
-  if (Status s = write_session_yaml(dir, fs::absolute(map), start); !s.ok()) return s.error();
+  // The map goes into the session too, so the recording replays wherever it is copied.
+  fs::copy_file(map, dir / "map.yaml", fs::copy_options::overwrite_existing, ec);
+  if (ec) return Error{"--record: cannot copy the map " + map.string() + ": " + ec.message()};
+  if (Status s = write_session_yaml(dir, "map.yaml", start); !s.ok()) return s.error();
   if (Status s = r->finish(); !s.ok()) return s.error();  // empty scans.txt and odometry.tum: loadable now
   return r;
 }
@@ -39,7 +42,7 @@ Status SessionRecorder::record_scan(double t, std::span<const RecordedView> view
       return s;
     }
   }
-  scans_.push_back(ScanEntry{t, dir_ / name});
+  scans_.push_back(ScanEntry{t, fs::path(name)});  // relative: the session stays loadable when moved
   return ok_status();
 }
 

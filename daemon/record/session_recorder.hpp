@@ -1,7 +1,7 @@
 // `linelocd --record DIR`: writes what the daemon sees as a session v1 (DESIGN.md §5) that `lineloc replay`
-// reproduces: session.yaml (map, the start the daemon used), camera.yaml, raw frames with their measured
-// pan/tilt angles (frames/, frames.txt), the OmniScans (scans/*.ply, scans.txt) and the wheel odometry
-// (odometry.tum). Times are unix seconds; the frames carry the scan index they built.
+// reproduces: session.yaml (the start the daemon used), map.yaml (a copy of its map), camera.yaml, raw frames
+// with their measured pan/tilt angles (frames/, frames.txt), the OmniScans (scans/*.ply, scans.txt) and the
+// wheel odometry (odometry.tum). Times are unix seconds; the frames carry the scan index they built.
 //
 // Thread context: open() and finish() on the main thread; record_scan() on the acquisition thread only;
 // record_odometry() on the pose thread only. The two halves share nothing until finish().
@@ -16,6 +16,7 @@
 #include "core/common/result.hpp"
 #include "core/scan/omni_scan.hpp"
 #include "core/session/session.hpp"
+#include "daemon/pipeline/daemon_clock.hpp"
 #include "drivers/xb3/frame_pool.hpp"
 #include "drivers/xb3/frame_recorder.hpp"
 
@@ -50,7 +51,9 @@ class SessionRecorder {
   std::size_t scans() const { return scans_.size(); }
 
  private:
-  explicit SessionRecorder(std::filesystem::path dir) : dir_(dir), frames_(std::move(dir)) {}
+  // Frames carry CLOCK_MONOTONIC stamps; frames.txt is on the session's clock (unix seconds), like
+  // scans.txt and odometry.tum.
+  explicit SessionRecorder(std::filesystem::path dir) : dir_(dir), frames_(std::move(dir), unix_at(0)) {}
 
   std::filesystem::path dir_;
   drivers::FrameRecorder frames_;

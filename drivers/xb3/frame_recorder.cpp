@@ -19,7 +19,8 @@ Status FrameRecorder::record(const RawFrame& frame, int scan, int view, double p
       !s) {
     return s;
   }
-  entries_.push_back({static_cast<double>(frame.timestamp_ns) * 1e-9, scan, view, pan_deg, tilt_deg, path});
+  entries_.push_back(
+      {static_cast<double>(frame.timestamp_ns) * 1e-9 + time_offset_s_, scan, view, pan_deg, tilt_deg, path});
   return ok_status();
 }
 
