@@ -23,6 +23,8 @@ profile: replay
 map: $src/config/maps/campus.yaml
 replay: {session: $work/session, speed: 1.0}
 state: {dir: $work/state, period: 0.5, warm_start: true}
+# The POSE path above the measuring clients' SCHED_FIFO 10 (socket_limits.py), as on the robot and in sim.yaml.
+realtime: {threads: {odometry: {priority: 40}, pose: {priority: 20}, server: {priority: 15}}}
 YAML
 mkdir -p "$work/state"
 sock="$work/l.sock"

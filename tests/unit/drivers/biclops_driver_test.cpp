@@ -53,9 +53,11 @@ TEST(BiclopsDriver, HomesFromAnUnknownPoseThenSweeps) {
   EXPECT_FALSE(rig.driver.move_to({0, 61}));  // soft limit
   sweep_and_check(rig);
   const auto c = rig.driver.counters().snapshot();
-  // A clean line needs no retries; a machine loaded enough (sanitizers, parallel builds) to stall one reply
-  // past its 0.1 s timeout costs one timeout and one retry, which then succeeds. More than that is a fault.
-  EXPECT_LE(c.retries, 2u);
+  // A clean line needs no retries; a machine loaded enough (sanitizers, parallel builds, a simulated robot
+  // beside it) to stall a reply past its 0.1 s timeout costs a timeout and a retry, which then succeeds
+  // (errors == retries: every error was a timeout that its retry cured). A few in a hundred exchanges is
+  // load; more is a fault of the driver or the line (CI once saw 5 of ~100 on a doubly loaded machine).
+  EXPECT_LE(c.retries, 2u + c.frames / 20);
   EXPECT_EQ(c.errors, c.retries);
   EXPECT_GT(c.frames, 50u);
   EXPECT_EQ(rig.driver.health(), Health::kOk);
