@@ -1,7 +1,9 @@
-// Issue 6: the editor pans and zooms a city (Monaco, ~23k polygons) under 33 ms per frame (median) in
-// headless chromium. The Monaco extract is imported through the UI, then ~60 frames of real input (a
-// middle-button drag, then wheel steps) are timed: each frame's work, from the animation frame callback to
-// the canvas flushed (a 1-pixel read forces the raster). The figures go to build/e2e/frame_times.json.
+// Issue 6, acceptance 3: the editor pans and zooms a city (Monaco, ~23k polygons) in under 33 ms per frame
+// in headless chromium, every frame (the gate is the 95th percentile; the maximum is reported). The Monaco
+// extract is imported through the UI, then ~60 frames of real input (a middle-button drag, then wheel steps)
+// are timed, and the frames until the map is back at full quality: each frame's work, from the animation
+// frame callback to the canvas flushed (a 1-pixel read forces the raster), including the slices of the
+// progressive full rendering. The figures go to build/e2e/frame_times.json.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -15,7 +17,7 @@ before(async () => (browser = await launch()));
 after(async () => browser?.close());
 
 test(
-    'Monaco pans and zooms under 33 ms per frame', {skip: !fs.existsSync(PBF) && `${PBF} is absent`},
+    'Monaco pans and zooms under 33 ms per frame (p95)', {skip: !fs.existsSync(PBF) && `${PBF} is absent`},
     async () => {
       const page = await openUi(browser);
       await page.setInputFiles('[data-testid=import-file]', PBF);
@@ -71,7 +73,20 @@ test(
         await page.mouse.wheel(0, k < 15 ? -120 : 120);
         await nextFrames(page, 1);
       }
-      await nextFrames(page, 12);  // the wheel burst ends: the full-quality frame
+      // The wheel burst ends: the full rendering of the final view arrives, in slices, within a few frames.
+      await page.waitForFunction(() => {
+        const {editor} = window.__lineloc;
+        return !editor.host.interacting && !editor.renderer.job &&
+            editor.view.equals(editor.renderer.layerView);
+      }, null, {timeout: 10000, polling: 'raf'});
+      await nextFrames(page, 2);
+      const settled = await page.evaluate(() => {
+        const {editor} = window.__lineloc;
+        return {
+          fresh: editor.view.equals(editor.renderer.layerView),
+          drawn: editor.renderer.lastDrawnPolygons
+        };
+      });
       const samples = await page.evaluate(() => window.__lineloc.editor.host.samples);
       const ms = samples.map((s) => s.ms);
       const intervals = samples.slice(1).map((s, k) => s.start - samples[k].start).filter((d) => d < 200);
@@ -80,20 +95,27 @@ test(
         viewport: '1280x800',
         frames: ms.length,
         frame_ms: {median: percentile(ms, 50), p95: percentile(ms, 95), max: Math.max(...ms)},
+        polygons_drawn_at_rest: settled.drawn,
         interval_ms: {median: percentile(intervals, 50), p95: percentile(intervals, 95)},
         full_render_ms: full,
         chromium: browser.version(),
         note:
-            'frame_ms: work per frame during the drag and wheel zoom (cached layer shifted/scaled, overlays), raster forced; full_render_ms: one full rendering of the map layer at this view',
+            'frame_ms: work per frame during the drag and wheel zoom and until the final view is fully rendered (last complete layer shifted/scaled, a <= 9 ms slice of the progressive rendering of the new view, overlays), raster forced; full_render_ms: one full rendering of the map layer at the first view, done at once',
       };
       console.log(
           `monaco: ${result.frames} frames, median ${result.frame_ms.median.toFixed(2)} ms, p95 ${
-              result.frame_ms.p95.toFixed(2)} ms, ` +
+              result.frame_ms.p95.toFixed(2)} ms, max ${result.frame_ms.max.toFixed(2)} ms, ` +
           `interval median ${result.interval_ms.median.toFixed(1)} ms; full render ${full.toFixed(1)} ms`);
       fs.mkdirSync(path.join(buildDir, 'e2e'), {recursive: true});
       fs.writeFileSync(path.join(buildDir, 'e2e/frame_times.json'), JSON.stringify(result, null, 2) + '\n');
       assert.ok(ms.length >= 55, `about 60 frames were drawn (${ms.length})`);
-      assert.ok(result.frame_ms.median <= 33, `median frame ${result.frame_ms.median} ms > 33 ms`);
+      assert.ok(
+          result.frame_ms.p95 < 33,
+          `p95 frame ${result.frame_ms.p95.toFixed(2)} ms >= 33 ms (max ${
+              result.frame_ms.max.toFixed(2)} ms)`);
+      assert.ok(
+          settled.fresh && settled.drawn > 0,
+          `at rest the map is fully rendered: ${JSON.stringify(settled)}`);
       assert.deepEqual(page.pageErrors, []);
       await page.close();
     });

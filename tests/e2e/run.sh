@@ -15,6 +15,8 @@ if [ ! -d "$e2e/node_modules" ]; then
   # playwright-core downloads no browser; the pinned version comes from package-lock.json.
   (cd "$e2e" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
 fi
+# The pages under test are SOURCE_DIR's ui/ (a built lineloc would serve the tree it was configured from).
+export LINELOC_UI_DIR="$src/ui"
 work="$(mktemp -d /tmp/lineloc-e2e.XXXXXX)"
 pid=""
 cleanup() {

@@ -427,7 +427,7 @@ export class Editor {
   // ---- drawing ----
   draw(ctx, view, dpr, interacting) {
     this.background.draw(ctx, view, dpr);
-    this.renderer.draw(ctx, view, dpr, interacting);
+    if (this.renderer.draw(ctx, view, dpr, interacting)) this.host.requestRender();  // layer in progress
     view.apply(ctx, dpr);
     const px = 1 / view.scale;
     const strokeShape = (sel, color, width) => {

@@ -169,7 +169,7 @@ export class Live {
   }
 
   draw(ctx, view, dpr, interacting) {
-    this.renderer.draw(ctx, view, dpr, interacting);
+    if (this.renderer.draw(ctx, view, dpr, interacting)) this.host.requestRender();  // layer in progress
     view.apply(ctx, dpr);
     const px = 1 / view.scale;
     if (this.grid && $('show-grid').checked) {

@@ -1,11 +1,15 @@
 // Draws a map's walls fast enough for a city (Monaco: ~23k polygons, ~250k points) at 30+ frames per second:
 // the shapes are built once per map version into Path2D objects in map coordinates, bucketed by a spatial
 // grid so a zoomed-in view strokes only the buckets it sees, and drawn with one setTransform per frame.
-// While the user drags or zooms, the last full rendering is reused as a bitmap (scaled and shifted).
 // Zoomed out, each bucket is stroked from a simplified copy (vertices closer than about a pixel to the last
 // kept one dropped; levels of 2^k metres, built on first use), so a whole city costs what the screen shows.
+// A full rendering of a city view still takes longer than a frame, so a view change is rendered into a back
+// layer a few buckets per frame (a time budget per frame, the raster forced inside it) while the last
+// complete layer is drawn scaled and shifted; the back layer replaces it once complete. A changed map is
+// rendered at once, so an edit shows in the very next frame.
 const GRID = 48;         // buckets per side of the map's extent
 const LOD_PIXELS = 0.7;  // the simplification tolerance, in screen pixels
+const SLICE_MS = 9;      // the map layer's share of a frame while a view is rendered progressively
 
 function simplifiedPath(polys, tol) {
   const path = new Path2D();
@@ -32,9 +36,12 @@ export class MapRenderer {
     this.model = model;
     this.builtVersion = -1;
     this.buckets = [];
-    this.layer = document.createElement('canvas');
+    this.layer = document.createElement('canvas');  // the last complete rendering, of layerView
     this.layerView = null;
     this.layerVersion = -1;
+    this.back = document.createElement('canvas');  // the rendering in progress, of job.view
+    this.job = null;  // {view, dpr, cells, next, drawn, ctx}: what is left of the rendering in progress
+    this.pointsPerMs = 5000;  // measured rendering speed, sizes the next slice (first guess: a fast laptop)
     this.lastDrawnPolygons = 0;  // polygons in the buckets stroked by the last full rendering, for tests
     this.style = {stroke: '#1f4f8a', fill: 'rgba(31,79,138,0.10)', segment: '#7a2d9c', width: 1.4};
   }
@@ -61,7 +68,8 @@ export class MapRenderer {
           maxX: -Infinity,
           maxY: -Infinity,
           polygons: 0,
-          segments: 0
+          segments: 0,
+          points: 0
         };
         cells.set(key, c);
       }
@@ -83,6 +91,7 @@ export class MapRenderer {
       c.rings.push(pts);
       for (const q of pts) grow(c, q[0], q[1]);
       c.polygons++;
+      c.points += pts.length;
     }
     for (const s of segments) {
       const c = cellOf((s[0] + s[2]) / 2, (s[1] + s[3]) / 2);
@@ -91,71 +100,107 @@ export class MapRenderer {
       grow(c, s[0], s[1]);
       grow(c, s[2], s[3]);
       c.segments++;
+      c.points += 2;
     }
     this.buckets = [...cells.values()];
     this.builtVersion = this.model.version;
   }
 
-  // Renders the whole map for `view` into the offscreen layer (the expensive path).
+  // Renders the whole map for `view` into the layer at once (the expensive path: a changed map, tests).
   renderLayer(view, dpr) {
+    this.startJob(view, dpr);
+    this.runJob(Infinity);
+  }
+
+  // Starts rendering `view` into the back layer: clears it and lists the buckets the view sees.
+  startJob(view, dpr) {
     if (this.builtVersion !== this.model.version) this.build();
     const W = Math.round(view.width * dpr);
     const H = Math.round(view.height * dpr);
-    if (this.layer.width !== W || this.layer.height !== H) {
-      this.layer.width = W;
-      this.layer.height = H;
+    if (this.back.width !== W || this.back.height !== H) {
+      this.back.width = W;
+      this.back.height = H;
     }
-    const ctx = this.layer.getContext('2d');
+    const ctx = this.back.getContext('2d');
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, W, H);
-    view.apply(ctx, dpr);
     const vb = view.visibleBox();
+    const cells = this.buckets.filter(
+        (c) => !(c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY));
+    // Walls first, then the segments over all of them (two passes, as one list).
+    const steps = [
+      ...cells.filter((c) => c.polygons).map((c) => ({c, walls: true})),
+      ...cells.filter((c) => c.segments).map((c) => ({c, walls: false}))
+    ];
+    this.job = {view: view.copy(), dpr, version: this.model.version, steps, next: 0, drawn: 0, ctx};
+  }
+
+  // Strokes the job's next buckets for about `budgetMs` (estimated from the measured speed, the raster
+  // forced so the cost falls inside the budget); swaps the back layer in when the job is complete.
+  runJob(budgetMs) {
+    const job = this.job;
+    const {ctx, view} = job;
+    const t0 = performance.now();
+    const quota = budgetMs === Infinity ? Infinity : Math.max(1, this.pointsPerMs * budgetMs);
+    job.view.apply(ctx, job.dpr);
     ctx.lineWidth = this.style.width / view.scale;
     ctx.lineJoin = 'round';
     ctx.fillStyle = this.style.fill;
-    ctx.strokeStyle = this.style.stroke;
-    let drawn = 0;
     const fill = view.scale > 1;  // filling a whole city costs more than it shows
     const level = Math.floor(Math.log2(LOD_PIXELS / view.scale));
     const tol = level >= -3 ? 2 ** level : 0;  // full detail below 1/8 m
-    for (const c of this.buckets) {
-      if (c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY) continue;
-      if (c.polygons) {
-        let path = c.path;
-        if (tol > 0) {
-          path = c.lod.get(tol);
-          if (!path) c.lod.set(tol, (path = simplifiedPath(c.rings, tol)));
-        }
-        if (fill) ctx.fill(path, 'evenodd');
-        ctx.stroke(path);
-        drawn += c.polygons;
-      }
-    }
-    ctx.strokeStyle = this.style.segment;
-    for (const c of this.buckets) {
-      if (!c.segments || c.maxX < vb.minX || c.minX > vb.maxX || c.maxY < vb.minY || c.minY > vb.maxY)
+    let points = 0;
+    while (job.next < job.steps.length && points < quota) {
+      const {c, walls} = job.steps[job.next++];
+      points += c.points;
+      if (!walls) {
+        ctx.strokeStyle = this.style.segment;
+        ctx.stroke(c.segs);
         continue;
-      ctx.stroke(c.segs);
+      }
+      let path = c.path;
+      if (tol > 0) {
+        path = c.lod.get(tol);
+        if (!path) c.lod.set(tol, (path = simplifiedPath(c.rings, tol)));
+      }
+      ctx.strokeStyle = this.style.stroke;
+      if (fill) ctx.fill(path, 'evenodd');
+      ctx.stroke(path);
+      job.drawn += c.polygons;
     }
-    this.layerView = view.copy();
-    this.layerVersion = this.model.version;
-    this.lastDrawnPolygons = drawn;
+    ctx.getImageData(0, 0, 1, 1);  // the raster now, not in some later frame
+    const ms = performance.now() - t0;
+    if (points > 2000 && ms > 0.5) this.pointsPerMs = points / ms;
+    if (job.next < job.steps.length) return;
+    [this.layer, this.back] = [this.back, this.layer];
+    this.layerView = job.view;
+    this.layerVersion = job.version;
+    this.lastDrawnPolygons = job.drawn;
+    this.job = null;
   }
 
-  // Draws the map into ctx (device pixels, identity transform). `interacting`: reuse the last layer.
+  // Draws the map into ctx (device pixels, identity transform). `interacting`: the view is being dragged
+  // or zoomed, so the last layer stands in while it fits. Returns true while a rendering is in progress
+  // (the caller asks for another frame).
   draw(ctx, view, dpr, interacting) {
-    const fresh = this.layerVersion === this.model.version && view.equals(this.layerView);
-    const reusable = interacting && this.layerView && this.layerVersion === this.model.version &&
-        this.layerView.width === view.width && this.layerView.height === view.height && this.layerFits(view);
-    if (!fresh && !reusable) this.renderLayer(view, dpr);
+    if (this.layerVersion !== this.model.version || (this.job && this.job.version !== this.model.version))
+      this.renderLayer(view, dpr);  // the map changed: its new state at once
+    else if (!this.job && !view.equals(this.layerView) && !(interacting && this.layerFits(view)))
+      this.startJob(view, dpr);
+    else if (this.job && !interacting && view.equals(this.layerView))
+      this.job = null;  // back where the layer was rendered
+    else if (this.job && !interacting && !view.equals(this.job.view))
+      this.startJob(view, dpr);  // the view settled elsewhere: render that one
+    if (this.job) this.runJob(SLICE_MS);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     if (view.equals(this.layerView)) {
       ctx.drawImage(this.layer, 0, 0);
-      return;
+    } else {
+      // The layer was rendered for layerView: map it to the current view (scale and shift only).
+      const {k, ox, oy} = this.layerPlacement(view);
+      ctx.drawImage(this.layer, ox * dpr, oy * dpr, this.layer.width * k, this.layer.height * k);
     }
-    // The layer was rendered for layerView: map it to the current view (scale and shift only).
-    const {k, ox, oy} = this.layerPlacement(view);
-    ctx.drawImage(this.layer, ox * dpr, oy * dpr, this.layer.width * k, this.layer.height * k);
+    return this.job !== null;
   }
 
   // Where the last layer lands in `view` (CSS pixels) and at what scale.
@@ -168,6 +213,8 @@ export class MapRenderer {
   // The last layer may stand in during a drag while it covers most of the view and is not blurred by more
   // than 2x zoom; past that one full rendering brings the edges and the detail back.
   layerFits(view) {
+    const lv = this.layerView;
+    if (!lv || lv.width !== view.width || lv.height !== view.height) return false;
     const {k, ox, oy} = this.layerPlacement(view);
     if (k > 2 || k < 0.5) return false;
     const w = Math.max(0, Math.min(view.width, ox + view.width * k) - Math.max(0, ox));
