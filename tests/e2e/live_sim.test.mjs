@@ -55,7 +55,7 @@ after(async () => {
 
 test(
     'live view: pose marker moves, simulated drivers ok',
-    {skip: (!linelocd || !lineloc) && 'LINELOCD / LINELOC not given', timeout: 240000}, async () => {
+    {skip: (!linelocd || !lineloc) && 'LINELOCD / LINELOC not given', timeout: 420000}, async () => {
       const page = await openUi(browser, server.url, '#live');
       await page.waitForSelector('[data-testid=daemon-connection].state-connected', {timeout: 30000});
       // Every simulated driver ok (they start degraded until their first data).
@@ -90,21 +90,76 @@ test(
       await page
           .waitForFunction(() => window.__lineloc.live.scanPoses > 0, null, {timeout: 60000, polling: 500})
           .catch(() => console.log('live: no scan pose within 60 s'));
-      // Zoom in on the robot for the screenshot (the follow mode keeps it in view).
+      // The trajectory so far, once the robot has driven a few metres (5 m between its scan stands; steps
+      // over 0.5 m are the estimate's corrections, not driven).
+      await page.waitForFunction(() => {
+        const t = window.__lineloc.live.trajectory;
+        let len = 0;
+        for (let k = 1; k < t.length; k++) {
+          const d = Math.hypot(t[k][0] - t[k - 1][0], t[k][1] - t[k - 1][1]);
+          if (d <= 0.5) len += d;
+        }
+        return len >= 3;
+      }, null, {timeout: 150000, polling: 500});
+      // Frame the trajectory and the robot's surroundings for the screenshot (follow off: the view stays).
+      await page.click('[data-testid=follow]');
       await page.evaluate(() => {
         const {live} = window.__lineloc;
-        live.host.view.scale = 4;
-        live.host.view.centreOn(live.pose.x, live.pose.y);
+        const pts = [...live.trajectory, [live.pose.x, live.pose.y]];
+        const xs = pts.map((q) => q[0]), ys = pts.map((q) => q[1]);
+        const cx = (Math.min(...xs) + Math.max(...xs)) / 2, cy = (Math.min(...ys) + Math.max(...ys)) / 2;
+        const half = Math.max(
+            25, (Math.max(...xs) - Math.min(...xs)) / 2 + 10, (Math.max(...ys) - Math.min(...ys)) / 2 + 10);
+        live.host.view.fit({minX: cx - half, maxX: cx + half, minY: cy - half, maxY: cy + half}, 0);
         live.host.requestRender();
       });
       await page.waitForTimeout(1500);  // a visible-lines answer and, with protocol 1.1, particles and a grid
       await nextFrames(page, 2);
       await page.screenshot({path: path.join(repo, 'docs/ui_live.png'), clip: {x: 0, y: 0, ...VIEWPORT}});
+      // The trajectory line is visible: along its driven steps, every 0.25 m, away from the start ring and
+      // the pose marker, the screen shows its blue.
+      const seen = await page.evaluate(() => {
+        const {live} = window.__lineloc;
+        const {host} = live;
+        const t = live.trajectory;
+        let points = 0, blue = 0;
+        for (let k = 1; k < t.length; k++) {
+          const [x0, y0] = t[k - 1], [x1, y1] = t[k];
+          const d = Math.hypot(x1 - x0, y1 - y0);
+          if (d > 0.5) continue;
+          for (let u = 0; u < d; u += 0.25) {
+            const x = x0 + ((x1 - x0) * u) / d, y = y0 + ((y1 - y0) * u) / d;
+            if (Math.hypot(x - live.pose.x, y - live.pose.y) < 1.5 ||
+                Math.hypot(x - t[0][0], y - t[0][1]) < 0.6)
+              continue;
+            const [sx, sy] = host.view.toScreen(x, y);
+            const [r, g, b] =
+                host.ctx.getImageData(Math.round(sx * host.dpr), Math.round(sy * host.dpr), 1, 1).data;
+            points++;
+            if (b > 140 && r < 90 && g < 140) blue++;
+          }
+        }
+        return {points, blue};
+      });
+      console.log(`live: trajectory ${JSON.stringify(seen)} (samples every 0.25 m along it, blue on screen)`);
+      assert.ok(
+          seen.points >= 5 && seen.blue >= 0.6 * seen.points, `trajectory visible: ${JSON.stringify(seen)}`);
+      // The driver table fits its panel (no column cut off at 1280x800).
+      const fit = await page.evaluate(() => {
+        const t = document.getElementById('driver-table'), side = t.closest('aside');
+        return {
+          table: t.getBoundingClientRect().right,
+          panel: side.getBoundingClientRect().right,
+          scroll: side.scrollWidth - side.clientWidth
+        };
+      });
+      assert.ok(
+          fit.table <= fit.panel && fit.scroll <= 0, `driver table fits its panel: ${JSON.stringify(fit)}`);
 
-      // Set pose by a drag (press = position, drag = heading): forwarded to the daemon, no error.
-      await page.click('[data-testid=follow]');  // keep the view still while dragging
+      // Set pose by a drag (press = position, drag = heading): forwarded to the daemon, no error (follow is
+      // off: the view stays still while dragging).
       await page.click('[data-testid=set-pose-mode]');
-      const p = live.pose;
+      const p = await page.evaluate(() => window.__lineloc.live.pose);
       const [ax, ay] = await mapToPage(page, p.x, p.y, 'live');
       const answer = page.waitForResponse((r) => r.url().endsWith('/api/set_pose'));
       await page.mouse.move(ax, ay);

@@ -10,6 +10,7 @@ import {showDaemon, showStatus} from './status_panel.js';
 
 const $ = (id) => document.getElementById(id);
 const MAX_TRAJECTORY = 20000;
+const JUMP_M = 0.5;  // a trajectory step longer than this (at ~100 POSEs per second) is a correction
 
 export class Live {
   constructor(model) {
@@ -194,13 +195,7 @@ export class Live {
       ctx.lineWidth = 3 * px;
       ctx.stroke();
     }
-    if (this.trajectory.length > 1) {
-      ctx.beginPath();
-      this.trajectory.forEach((q, k) => (k ? ctx.lineTo(q[0], q[1]) : ctx.moveTo(q[0], q[1])));
-      ctx.strokeStyle = '#1565c0';
-      ctx.lineWidth = 2 * px;
-      ctx.stroke();
-    }
+    if (this.trajectory.length > 1) this.drawTrajectory(ctx, px);
     const p = this.particles;
     if (p && $('show-particles').checked) {
       ctx.fillStyle = 'rgba(200,30,30,0.6)';
@@ -220,6 +215,42 @@ export class Live {
       ctx.stroke();
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
+  }
+
+  // The path so far: a blue line on a white halo (it crosses walls, the grid and the particles), its start
+  // marked by a ring. A step longer than JUMP_M is a correction of the estimate (a scan), not driven: dashed.
+  drawTrajectory(ctx, px) {
+    const t = this.trajectory;
+    const driven = new Path2D(), jumps = new Path2D();
+    driven.moveTo(t[0][0], t[0][1]);
+    for (let k = 1; k < t.length; k++) {
+      const [x0, y0] = t[k - 1], [x, y] = t[k];
+      if (Math.hypot(x - x0, y - y0) > JUMP_M) {
+        jumps.moveTo(x0, y0);
+        jumps.lineTo(x, y);
+        driven.moveTo(x, y);
+      } else {
+        driven.lineTo(x, y);
+      }
+    }
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
+    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+    ctx.lineWidth = 6 * px;
+    ctx.stroke(driven);
+    ctx.strokeStyle = '#1565c0';
+    ctx.lineWidth = 3 * px;
+    ctx.stroke(driven);
+    ctx.setLineDash([4 * px, 4 * px]);
+    ctx.lineWidth = 1.5 * px;
+    ctx.stroke(jumps);
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    ctx.arc(t[0][0], t[0][1], 5 * px, 0, 2 * Math.PI);
+    ctx.fillStyle = '#fff';
+    ctx.fill();
+    ctx.lineWidth = 2 * px;
+    ctx.stroke();
   }
 
   drawPose(ctx, m, px) {

@@ -20,10 +20,15 @@ export function showStatus(status) {
     const tr = document.createElement('tr');
     tr.dataset.testid = `driver-${d.name}`;
     tr.title = d.detail || '';
-    const cells = [d.name, d.state, fmt(d.rate_hz, 1), d.frames, d.errors, d.drops];
+    // Errors and drops share a column so the table fits the 310 px panel at 1280x800.
+    const cells = [d.name, d.state, fmt(d.rate_hz, 1), d.frames, `${count(d.errors)} / ${count(d.drops)}`];
     cells.forEach((v, k) => {
       const td = document.createElement('td');
       td.textContent = v === undefined || v === null ? '-' : String(v);
+      if (k === 4) {
+        td.title = `${count(d.errors)} errors, ${count(d.drops)} dropped frames`;
+        td.dataset.testid = `driver-faults-${d.name}`;
+      }
       if (k === 1) {
         td.className = `state-${d.state}`;
         td.dataset.testid = `driver-state-${d.name}`;
@@ -36,6 +41,10 @@ export function showStatus(status) {
                                     status.scans ?? '-'} (abandoned ${status.scans_abandoned ?? 0}), ` +
       `last scan ${fmt(status.last_scan_duration_s, 2)} s, ${
                                     status.converged ? 'converged' : 'not converged'}`;
+}
+
+function count(v) {
+  return v === undefined || v === null ? '-' : String(v);
 }
 
 function fmt(v, digits) {
