@@ -100,7 +100,7 @@ test(
         full_render_ms: full,
         chromium: browser.version(),
         note:
-            'frame_ms: work per frame during the drag and wheel zoom and until the final view is fully rendered (last complete layer shifted/scaled, a <= 9 ms slice of the progressive rendering of the new view, overlays), raster forced; full_render_ms: one full rendering of the map layer at the first view, done at once',
+            'frame_ms: work per frame during the drag and wheel zoom and until the final view is fully rendered (last complete layer shifted/scaled, a ~8 ms slice of the progressive rendering of the new view, overlays), raster forced; full_render_ms: one full rendering of the map layer at the first view, done at once',
       };
       console.log(
           `monaco: ${result.frames} frames, median ${result.frame_ms.median.toFixed(2)} ms, p95 ${

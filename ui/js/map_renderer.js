@@ -9,7 +9,7 @@
 // rendered at once, so an edit shows in the very next frame.
 const GRID = 48;         // buckets per side of the map's extent
 const LOD_PIXELS = 0.7;  // the simplification tolerance, in screen pixels
-const SLICE_MS = 9;      // the map layer's share of a frame while a view is rendered progressively
+const SLICE_MS = 8;      // the map layer's share of a frame while a view is rendered progressively
 
 function simplifiedPath(polys, tol) {
   const path = new Path2D();
@@ -150,7 +150,10 @@ export class MapRenderer {
     const level = Math.floor(Math.log2(LOD_PIXELS / view.scale));
     const tol = level >= -3 ? 2 ** level : 0;  // full detail below 1/8 m
     let points = 0;
-    while (job.next < job.steps.length && points < quota) {
+    // The raster comes at the flush below; the JS side (recording, a simplified level built on first use) is
+    // timed as it goes and may use at most half the budget.
+    const jsDeadline = t0 + budgetMs / 2;
+    while (job.next < job.steps.length && points < quota && performance.now() < jsDeadline) {
       const {c, walls} = job.steps[job.next++];
       points += c.points;
       if (!walls) {
