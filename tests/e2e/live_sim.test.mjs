@@ -90,14 +90,14 @@ test(
       await page
           .waitForFunction(() => window.__lineloc.live.scanPoses > 0, null, {timeout: 60000, polling: 500})
           .catch(() => console.log('live: no scan pose within 60 s'));
-      // The trajectory so far, once the robot has driven a few metres (5 m between its scan stands; steps
-      // over 0.5 m are the estimate's corrections, not driven).
+      // The trajectory so far, once the robot has driven a few metres since the estimate's last correction
+      // (5 m between its scan stands; a step over 0.5 m is a correction, not driven).
       await page.waitForFunction(() => {
         const t = window.__lineloc.live.trajectory;
         let len = 0;
         for (let k = 1; k < t.length; k++) {
           const d = Math.hypot(t[k][0] - t[k - 1][0], t[k][1] - t[k - 1][1]);
-          if (d <= 0.5) len += d;
+          len = d <= 0.5 ? len + d : 0;
         }
         return len >= 3;
       }, null, {timeout: 150000, polling: 500});
