@@ -41,7 +41,9 @@ export class MapRenderer {
     this.layerVersion = -1;
     this.back = document.createElement('canvas');  // the rendering in progress, of job.view
     this.job = null;  // {view, dpr, cells, next, drawn, ctx}: what is left of the rendering in progress
-    this.pointsPerMs = 5000;  // measured rendering speed, sizes the next slice (first guess: a fast laptop)
+    // Measured rendering speed (map points per ms, raster included) per level of detail and fill, which
+    // sizes the next slice; a level not measured yet gets the slowest speed seen (or a first guess).
+    this.pointsPerMs = new Map();
     this.lastDrawnPolygons = 0;  // polygons in the buckets stroked by the last full rendering, for tests
     this.style = {stroke: '#1f4f8a', fill: 'rgba(31,79,138,0.10)', segment: '#7a2d9c', width: 1.4};
   }
@@ -141,14 +143,16 @@ export class MapRenderer {
     const job = this.job;
     const {ctx, view} = job;
     const t0 = performance.now();
-    const quota = budgetMs === Infinity ? Infinity : Math.max(1, this.pointsPerMs * budgetMs);
+    const fill = view.scale > 1;  // filling a whole city costs more than it shows
+    const level = Math.floor(Math.log2(LOD_PIXELS / view.scale));
+    const tol = level >= -3 ? 2 ** level : 0;  // full detail below 1/8 m
+    const speedKey = `${tol}${fill ? 'f' : ''}`;
+    const speed = this.pointsPerMs.get(speedKey) ?? Math.min(1000, ...this.pointsPerMs.values());
+    const quota = budgetMs === Infinity ? Infinity : Math.max(1, speed * budgetMs);
     job.view.apply(ctx, job.dpr);
     ctx.lineWidth = this.style.width / view.scale;
     ctx.lineJoin = 'round';
     ctx.fillStyle = this.style.fill;
-    const fill = view.scale > 1;  // filling a whole city costs more than it shows
-    const level = Math.floor(Math.log2(LOD_PIXELS / view.scale));
-    const tol = level >= -3 ? 2 ** level : 0;  // full detail below 1/8 m
     let points = 0;
     // The raster comes at the flush below; the JS side (recording, a simplified level built on first use) is
     // timed as it goes and may use at most half the budget.
@@ -173,7 +177,7 @@ export class MapRenderer {
     }
     ctx.getImageData(0, 0, 1, 1);  // the raster now, not in some later frame
     const ms = performance.now() - t0;
-    if (points > 2000 && ms > 0.5) this.pointsPerMs = points / ms;
+    if (points > 2000 && ms > 0.5) this.pointsPerMs.set(speedKey, points / ms);
     if (job.next < job.steps.length) return;
     [this.layer, this.back] = [this.back, this.layer];
     this.layerView = job.view;
