@@ -195,13 +195,13 @@ export class Live {
       ctx.lineWidth = 3 * px;
       ctx.stroke();
     }
-    if (this.trajectory.length > 1) this.drawTrajectory(ctx, px);
     const p = this.particles;
     if (p && $('show-particles').checked) {
       ctx.fillStyle = 'rgba(200,30,30,0.6)';
       const r = Math.max(1.2 * px, 0.05);
       for (let i = 0; i < p.x.length; i++) ctx.fillRect(p.x[i] - r, p.y[i] - r, 2 * r, 2 * r);
     }
+    if (this.trajectory.length > 1) this.drawTrajectory(ctx, px);  // over the particles: always readable
     if (this.pose) this.drawPose(ctx, this.pose, px);
     if (this.poseDrag) {
       const [x, y] = this.poseDrag.start;
