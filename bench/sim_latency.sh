@@ -8,21 +8,12 @@
 set -euo pipefail
 linelocd="$1" src="$2" duration="${3:-45}"
 command -v python3 >/dev/null || { echo "sim_latency: python3 is needed"; exit 77; }
-work="$(mktemp -d /tmp/lineloc-sim-latency.XXXXXX)"
-pid=""
-cleanup() {
-  [ -n "$pid" ] && kill "$pid" 2>/dev/null && wait "$pid" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin sim_latency
 mkdir -p "$work/state"
 "$linelocd" --config "$src/config/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" >"$work/daemon.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  [ -S "$work/l.sock" ] && break
-  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "sim_latency: linelocd died"; exit 1; }
-  sleep 0.1
-done
+wait_for_daemon "$work/l.sock" 120
 sleep 3  # past the start-up (map, classifier, first odometry)
 echo "sim_latency: load $(cut -d' ' -f1-3 /proc/loadavg)"
 python3 "$src/tests/integration/pose_latency.py" "$work/l.sock" --duration "$duration"

@@ -9,24 +9,15 @@ set -euo pipefail
 linelocd="$1" lineloc="$2" src="$3"
 scans="${SCANS:-3}"
 command -v python3 >/dev/null || { echo "record_replay: python3 is needed"; exit 77; }
-work="$(mktemp -d /tmp/lineloc-record-replay.XXXXXX)"
-pid=""
-cleanup() {
-  [ -n "$pid" ] && kill "$pid" 2>/dev/null || true
-  [ "${KEEP:-0}" = 1 ] && echo "record_replay: kept $work" || rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin record_replay
 sed -e "s/^  scans: .*/  scans: $((scans + 1))/" -e "s/^sim:/sim:\n  stop_after_scans: $scans/" \
   "$src/config/sim.yaml" >"$work/sim.yaml"
 mkdir -p "$work/state"
 "$linelocd" --config "$work/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" --record "$work/rec" \
   >"$work/daemon.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  [ -S "$work/l.sock" ] && break
-  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "record_replay: linelocd died"; exit 1; }
-  sleep 0.1
-done
+wait_for_daemon "$work/l.sock" 120
 "$lineloc" watch --socket "$work/l.sock" --json --tum "$work/daemon.tum" >/dev/null 2>&1 || true
 rc=0
 wait "$pid" || rc=$?

@@ -13,13 +13,9 @@ scans="${SCANS:-1000}" per="${SESSION_SCANS:-50}" seed="${SEED:-7}"
 command -v python3 >/dev/null || { echo "replay_soak: python3 is needed"; exit 77; }
 [ $((scans % per)) -eq 0 ] || { echo "replay_soak: SCANS ($scans) must be a multiple of SESSION_SCANS ($per)"; exit 2; }
 loops=$((scans / per))
-work="$(mktemp -d /tmp/lineloc-soak.XXXXXX)"
-pid=""
-cleanup() {
-  [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null || true
-  [ "${KEEP:-0}" = 1 ] && echo "replay_soak: kept $work" || rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin replay_soak
+kill_signal=KILL
 "$lineloc" sim --map "$src/config/maps/campus.yaml" --scans "$per" --seed "$seed" --out "$work/session" >/dev/null
 odometry=$(grep -vc '^#' "$work/session/odometry.tum")
 cat >"$work/replay.yaml" <<YAML
@@ -34,11 +30,7 @@ mkdir -p "$work/state"
 start=$(date +%s)
 "$linelocd" --config "$work/replay.yaml" --socket "$work/l.sock" >"$work/daemon.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 300); do
-  [ -S "$work/l.sock" ] && break
-  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "replay_soak: linelocd died"; exit 1; }
-  sleep 0.1
-done
+wait_for_daemon "$work/l.sock" 120
 monitor=0
 python3 "$src/tests/integration/soak_monitor.py" "$pid" "$work/l.sock" --scans "$scans" \
   --warmup $((scans / 10)) --loop-scans "$per" --csv "$work/rss.csv" || monitor=$?

@@ -7,14 +7,8 @@
 set -euo pipefail
 linelocd="$1" lineloc="$2" src="$3"
 command -v python3 >/dev/null || { echo "sim_faults: python3 is needed"; exit 77; }
-work="$(mktemp -d /tmp/lineloc-sim-faults.XXXXXX)"
-pid="" spy=""
-cleanup() {
-  [ -n "$pid" ] && kill "$pid" 2>/dev/null || true
-  [ -n "$spy" ] && kill "$spy" 2>/dev/null || true
-  [ "${KEEP:-0}" = 1 ] && echo "sim_faults: kept $work" || rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin sim_faults
 # Stops at about 0, 25, 50, 75, 100, 125 s after the devices start (20 s stands, 5 m legs): the hang-up lands
 # in the second sweep, the drops in the fourth, the silence at the fifth stop, once the pose has converged.
 sed -e "s/^  scans: .*/  scans: 7/" \
@@ -23,23 +17,19 @@ sed -e "s/^  scans: .*/  scans: 7/" \
 mkdir -p "$work/state"
 "$linelocd" --config "$work/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" >"$work/daemon.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  "$lineloc" status --socket "$work/l.sock" >/dev/null 2>&1 && break
-  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "sim_faults: linelocd died"; exit 1; }
-  sleep 0.1
-done
+wait_for_daemon "$work/l.sock" 120 "$lineloc"
 # STATUS twice a second, stamped, for the whole run.
 ( while kill -0 "$pid" 2>/dev/null; do
     "$lineloc" status --socket "$work/l.sock" --json 2>/dev/null >>"$work/status.jsonl" || true
     sleep 0.5
   done ) &
-spy=$!
+helper_pid=$!
 "$lineloc" watch --socket "$work/l.sock" --json >"$work/poses.jsonl"
 rc=0
 wait "$pid" || rc=$?
 pid=""
-wait "$spy" 2>/dev/null || true
-spy=""
+wait "$helper_pid" 2>/dev/null || true
+helper_pid=""
 grep -E "sim fault|scan [0-9]+:|abandoned|attempt|silent|pantilt" "$work/daemon.log" || true
 [ "$rc" -eq 0 ] || { tail -30 "$work/daemon.log"; echo "sim_faults: linelocd exited $rc"; exit 1; }
 python3 - "$work/status.jsonl" "$work/poses.jsonl" "$work/daemon.log" <<'PY'

@@ -9,13 +9,8 @@ set -euo pipefail
 linelocd="$1" lineloc="$2" src="$3"
 scans="${SCANS:-6}" seed="${SEED:-1}"
 command -v python3 >/dev/null || { echo "sim_route: python3 is needed"; exit 77; }
-work="$(mktemp -d /tmp/lineloc-sim-route.XXXXXX)"
-pid=""
-cleanup() {
-  [ -n "$pid" ] && kill "$pid" 2>/dev/null || true
-  [ "${KEEP:-0}" = 1 ] && echo "sim_route: kept $work" || rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin sim_route
 # The shipped profile, with a route of SCANS + 1 stops (the first stand may be over before the head has
 # homed) that ends the run after SCANS scans. Relative paths fall back to the source tree's config/.
 sed -e "s/^  scans: .*/  scans: $((scans + 1))/" -e "s/^  seed: .*/  seed: $seed/" \
@@ -24,11 +19,7 @@ mkdir -p "$work/state"
 "$linelocd" --config "$work/sim.yaml" --check --socket "$work/l.sock" --state-dir "$work/state"
 "$linelocd" --config "$work/sim.yaml" --socket "$work/l.sock" --state-dir "$work/state" >"$work/daemon.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  [ -S "$work/l.sock" ] && break
-  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "sim_route: linelocd died"; exit 1; }
-  sleep 0.1
-done
+wait_for_daemon "$work/l.sock" 120
 # Acceptance 2 on the side: CAN frame -> POSE latency, reported (this shared machine is too noisy to gate on).
 python3 "$src/tests/integration/pose_latency.py" "$work/l.sock" --duration 30 --p99-ms 1e9 >"$work/latency.txt" 2>&1 &
 latency_pid=$!

@@ -7,13 +7,9 @@
 set -euo pipefail
 linelocd="$1" lineloc="$2" src="$(cd "$3" && pwd)"
 command -v python3 >/dev/null || { echo "socket_live_view: python3 is needed"; exit 77; }
-work="$(mktemp -d /tmp/lineloc-live.XXXXXX)"
-pid=""
-cleanup() {
-  [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null || true
-  [ "${KEEP:-0}" = 1 ] && echo "socket_live_view: kept $work" || rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin socket_live_view
+kill_signal=KILL
 "$lineloc" sim --map "$src/config/maps/campus.yaml" --scans 12 --seed 5 --out "$work/session" >/dev/null
 cat >"$work/replay.yaml" <<YAML
 lineloc_daemon: 1
@@ -26,11 +22,7 @@ mkdir -p "$work/state"
 sock="$work/l.sock"
 "$linelocd" --config "$work/replay.yaml" --socket "$sock" >>"$work/daemon.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 300); do
-  "$lineloc" status --socket "$sock" >/dev/null 2>&1 && break
-  kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "socket_live_view: linelocd died"; exit 1; }
-  sleep 0.1
-done
+wait_for_daemon "$sock" 120 "$lineloc"
 
 echo "== PARTICLES and GRID to the watcher that asked, nothing new to a v1.0 watcher"
 python3 "$src/tests/integration/live_view_check.py" "$sock" --particles 300 --timeout 40 ||

@@ -9,13 +9,9 @@
 set -euo pipefail
 linelocd="$1" lineloc="$2" src="$3"
 command -v python3 >/dev/null || { echo "socket_service: python3 is needed"; exit 77; }
-work="$(mktemp -d /tmp/lineloc-socket.XXXXXX)"
-pid=""
-cleanup() {
-  [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null || true
-  [ "${KEEP:-0}" = 1 ] && echo "socket_service: kept $work" || rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tests/integration/lib/harness.sh"
+harness_begin socket_service
+kill_signal=KILL
 "$lineloc" sim --map "$src/config/maps/campus.yaml" --scans 12 --seed 3 --out "$work/session" >/dev/null
 cat >"$work/replay.yaml" <<YAML
 lineloc_daemon: 1
@@ -31,12 +27,7 @@ sock="$work/l.sock"
 start_daemon() {
   "$linelocd" --config "$work/replay.yaml" --socket "$sock" >>"$work/daemon.log" 2>&1 &
   pid=$!
-  for _ in $(seq 1 300); do
-    "$lineloc" status --socket "$sock" >/dev/null 2>&1 && return 0  # answering, not just a file
-    kill -0 "$pid" 2>/dev/null || { cat "$work/daemon.log"; echo "socket_service: linelocd died"; exit 1; }
-    sleep 0.1
-  done
-  echo "socket_service: no socket after 30 s"; exit 1
+  wait_for_daemon "$sock" 120 "$lineloc"
 }
 start_daemon
 # Wait for the first scan pose (the localizer has a fix) before measuring.
