@@ -185,6 +185,10 @@ void register_sim_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--tree-error", o.classifier.tree_error, "mean fraction of tree points called building")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--building-miss", o.classifier.building_miss_rate,
+                  "fraction of building points the classifier calls not building")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--sigma-d", o.scan.stereo.sigma_d, "stereo disparity noise, pixels")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));

@@ -126,7 +126,8 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   // consistent with the odometry. So a challenger must keep winning: a global search nominates the places
   // that beat the tracked fit by min_gain, they travel with the odometry, and only if one of them (or a
   // place near it) beats the tracked fit again at each of the next `confirmations` scans are particles
-  // injected there.
+  // injected there. Challengers are the best of thousands of poses, so "the tracked fit" is the best
+  // tracked particle's, not the tracked mean: like with like.
   const RecoveryOptions& rec = options_.recovery;
   auto best_of = [&](const ParticleSet& set, std::vector<double>& ll) {
     score(samples, set, ll);
@@ -145,14 +146,14 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
       }
     }
     const double best = best_of(probe, ll);
-    report.challenger_gain = best - report.fit;
+    report.challenger_gain = best - report.fit_best;
     challengers_ = ParticleSet{};
     const int wins = challenger_wins_ + 1;
     challenger_wins_ = 0;
     if (report.challenger_gain >= rec.min_gain) {
       std::vector<Pose2> top;
       for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
-        if (ll[i] - report.fit < rec.min_gain) break;
+        if (ll[i] - report.fit_best < rec.min_gain) break;
         top.push_back(probe.poses[i]);
       }
       // Negative evidence: the challenger's own visible walls must be confirmed by the scan at least as
@@ -162,15 +163,13 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
       asked.push_back(estimate().pose);
       model_->coverage_all(asked, cov, executor_);
       report.coverage_tracked = cov.back();
-      std::vector<size_t> by_cov;
+      // `top` is best first by fit: the centres are the best-fitting challengers that pass the coverage
+      // check.
+      std::vector<Pose2> centres;
       for (size_t i = 0; i < top.size(); ++i) {
         report.coverage_challenger = std::max(report.coverage_challenger, cov[i]);
-        if (cov[i] >= cov.back() + rec.min_coverage_gain) by_cov.push_back(i);
-      }
-      std::sort(by_cov.begin(), by_cov.end(), [&](size_t a, size_t b) { return cov[a] > cov[b]; });
-      std::vector<Pose2> centres;
-      for (size_t i = 0; i < by_cov.size() && i < static_cast<size_t>(rec.inject_centres); ++i) {
-        centres.push_back(top[by_cov[i]]);
+        const bool confirmed = cov[i] >= cov.back() + rec.min_coverage_gain;
+        if (confirmed && centres.size() < static_cast<size_t>(rec.inject_centres)) centres.push_back(top[i]);
       }
       if (wins < rec.confirmations && !centres.empty()) {
         // Not yet: the winners alone go on to the next scan.
@@ -190,16 +189,12 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   ParticleSet probe;
   for (const Candidate& c : candidates) probe.push_back(c.pose);
   best_of(probe, ll);
-  ParticleSet passed;
-  for (size_t i = 0; i < ll.size(); ++i) {
-    if (ll[i] - report.fit >= rec.min_gain) passed.push_back(probe.poses[i]);
+  // Carry the best-fitting nominees; the coverage check waits for the confirming scans, where it filters
+  // instead of ranking (ranked by coverage, the true place of a kidnap rarely made the cut).
+  for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
+    if (ll[i] - report.fit_best < rec.min_gain) break;
+    challengers_.push_back(probe.poses[i]);
   }
-  if (passed.poses.empty()) return;
-  // Rank the nominees by how well the scan confirms their own visible walls, and carry the best.
-  std::vector<double> cov(passed.size());
-  model_->coverage_all(passed.poses, cov, executor_);
-  for (size_t i : best_first(cov, static_cast<size_t>(rec.challengers)))
-    challengers_.push_back(passed.poses[i]);
   report.challengers = challengers_.size();
 }
 
@@ -276,21 +271,32 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
   const TemperingOptions& t = options_.tempering;
   double remaining = 1.0;
   int stages = 0;
-  std::vector<double> w, trial(particles_.log_weights.size());
+  std::vector<double> w;
   while (remaining > 1e-9) {
     ++stages;
     const int n = particles_.size();
-    auto ess_after = [&](double dbeta) {
-      for (int i = 0; i < n; ++i) trial[i] = particles_.log_weights[i] + dbeta * t.evidence * ll[i];
-      normalized_weights(trial, w);
-      return effective_sample_size(w);
+    // Conditional ESS (Zhou, Johansen & Aston 2016): how many particles this stage's incremental weights
+    // leave, measured under the current weights. Plain ESS of the new weights would count the current
+    // weights' own spread too: after an injection (particles that start inject_log_penalty behind) or a
+    // start search (prior weights), it is below the target before any step, the step shrinks to nothing and
+    // the resampling between stages discards the newcomers before the scan could speak for them.
+    normalized_weights(particles_.log_weights, w);
+    const double ll_max = *std::max_element(ll.begin(), ll.end());
+    auto cess_after = [&](double dbeta) {
+      double a = 0, b = 0;
+      for (int i = 0; i < n; ++i) {
+        const double u = std::exp(dbeta * t.evidence * (ll[i] - ll_max));
+        a += w[i] * u;
+        b += w[i] * u * u;
+      }
+      return b > 0 ? n * a * a / b : 0.0;
     };
     double dbeta = remaining;
-    if (stages < t.max_stages && ess_after(remaining) < t.stage_ess * n) {
-      double lo = 0, hi = remaining;  // bisection for the largest step that keeps ESS at the target
+    if (stages < t.max_stages && cess_after(remaining) < t.stage_ess * n) {
+      double lo = 0, hi = remaining;  // bisection for the largest step that keeps the CESS at the target
       for (int it = 0; it < 30; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (ess_after(mid) >= t.stage_ess * n ? lo : hi) = mid;
+        (cess_after(mid) >= t.stage_ess * n ? lo : hi) = mid;
       }
       dbeta = std::max(lo, 1e-4);
     }
@@ -309,7 +315,6 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
     }
     particles_ = std::move(next);
     ll = std::move(ll_next);
-    trial.resize(particles_.log_weights.size());
     move_step(samples, ll, 1.0 - remaining);
   }
   return stages;
@@ -339,6 +344,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     double fit = 0;
     for (size_t i = 0; i < w.size(); ++i) fit += w[i] * ll[i];
     report.fit = fit;
+    report.fit_best = ll.empty() ? fit : *std::max_element(ll.begin(), ll.end());
   }
   const RecoveryOptions& rec = options_.recovery;
   if (rec.enabled && ever_converged_) {

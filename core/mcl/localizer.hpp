@@ -30,6 +30,7 @@ struct CorrectionReport {
   int searched = 0;                // candidates a (global or local) search produced, 0 when none ran
   int injected = 0;                // particles replaced by recovery
   double fit = 0;                  // weighted mean log-likelihood per sample before the update
+  double fit_best = 0;             // the best particle's log-likelihood per sample before the update
   double inject_share = 0;         // 1 - w_fast / w_slow
   double challenger_gain = 0;      // best challenger's fit minus the tracked fit, when recovery tested them
   size_t challengers = 0;          // places nominated by this scan's search, to be confirmed at the next scan

@@ -52,8 +52,8 @@ struct RecoveryOptions {
   // always finds some far place that fits a little better than the truth. A real kidnap costs the tracked
   // particles far more than this within one or two scans.
   double inject_log_penalty = 12.0;
-  // Inject only when the best candidate's fit (mean log-likelihood per sample) beats the tracked fit by
-  // this much.
+  // Inject only when the best candidate's fit (mean log-likelihood per sample) beats the best tracked
+  // particle's by this much.
   double min_gain = 0.5;
   double min_coverage_gain = 0.0;  // ...and confirm its visible walls at least this much better
   // A poor fit is evidence of a kidnap only where the map says what should have been seen: where the tracked

@@ -1,8 +1,11 @@
 // The imperfect building classifier, as a statistical model of what the real one (16x16-pixel windows,
 // DESIGN.md §4) outputs: building points mostly high, trees often mistaken for buildings (foliage vs facade
-// is the hard case, measured 30-65% on CamVid), ground mostly low. A tree's mistakes are correlated: each
-// tree gets its own "looks like a facade" propensity, so some trees are called building nearly everywhere
-// and most nearly nowhere, as a window classifier with neighbourhood context behaves.
+// is the hard case: 30-65% with DESIGN.md's prototype features on CamVid), ground mostly low. The shipped
+// classifier (config/classifier/camvid.yaml) measures 9.4% of tree windows called building and 21.2% of
+// building windows missed on CamVid dev (BENCHMARKS.md, "Classifier"); `lineloc sim --tree-error 0.094
+// --building-miss 0.212` simulates it. The defaults below are harsher on trees. A tree's mistakes are
+// correlated: each tree gets its own "looks like a facade" propensity, so some trees are called building
+// nearly everywhere and most nearly nowhere, as a window classifier with neighbourhood context behaves.
 #pragma once
 
 #include <cstdint>
