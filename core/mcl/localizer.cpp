@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/mcl/sensor_model.hpp"
+#include "core/mcl/tempering.hpp"
 
 namespace lineloc {
 
@@ -269,38 +270,30 @@ void Localizer::move_step(const ScanSamples& samples, std::vector<double>& ll, d
 
 int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& ll) {
   const TemperingOptions& t = options_.tempering;
+  // The anneal runs from uniform weights to the particles' own weights times the scan's likelihood: the
+  // weights they bring (an unresampled posterior, the start search's prior, the penalty of injected
+  // particles) are tempered along with the scan. Starting from those weights instead, an injection of
+  // particles 12 nats behind is already degenerate before any step: the first resampling between stages
+  // discarded the newcomers before the scan could speak for them (a kidnapped robot's true place, found
+  // and injected, then lost).
+  std::vector<double> prior = std::move(particles_.log_weights);
+  particles_.log_weights.assign(prior.size(), 0.0);
+  std::vector<double> increment(ll.size());
+  auto update_increment = [&] {
+    for (size_t i = 0; i < ll.size(); ++i) increment[i] = t.evidence * ll[i] + prior[i];
+  };
+  update_increment();
   double remaining = 1.0;
   int stages = 0;
   std::vector<double> w;
   while (remaining > 1e-9) {
     ++stages;
     const int n = particles_.size();
-    // Conditional ESS (Zhou, Johansen & Aston 2016): how many particles this stage's incremental weights
-    // leave, measured under the current weights. Plain ESS of the new weights would count the current
-    // weights' own spread too: after an injection (particles that start inject_log_penalty behind) or a
-    // start search (prior weights), it is below the target before any step, the step shrinks to nothing and
-    // the resampling between stages discards the newcomers before the scan could speak for them.
     normalized_weights(particles_.log_weights, w);
-    const double ll_max = *std::max_element(ll.begin(), ll.end());
-    auto cess_after = [&](double dbeta) {
-      double a = 0, b = 0;
-      for (int i = 0; i < n; ++i) {
-        const double u = std::exp(dbeta * t.evidence * (ll[i] - ll_max));
-        a += w[i] * u;
-        b += w[i] * u * u;
-      }
-      return b > 0 ? n * a * a / b : 0.0;
-    };
-    double dbeta = remaining;
-    if (stages < t.max_stages && cess_after(remaining) < t.stage_ess * n) {
-      double lo = 0, hi = remaining;  // bisection for the largest step that keeps the CESS at the target
-      for (int it = 0; it < 30; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (cess_after(mid) >= t.stage_ess * n ? lo : hi) = mid;
-      }
-      dbeta = std::max(lo, 1e-4);
-    }
-    for (int i = 0; i < n; ++i) particles_.log_weights[i] += dbeta * t.evidence * ll[i];
+    // Steps keep the conditional ESS at the target (tempering.hpp).
+    const double dbeta =
+        stages < t.max_stages ? tempering_step(w, increment, 1.0, remaining, t.stage_ess) : remaining;
+    for (int i = 0; i < n; ++i) particles_.log_weights[i] += dbeta * increment[i];
     remaining -= dbeta;
     if (remaining <= 1e-9) break;
     // Resample, then move: the survivors explore their neighbourhood under the tempered likelihood.
@@ -308,14 +301,17 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
     normalized_weights(particles_.log_weights, wn);
     const std::vector<int> idx = low_variance_indices(wn, n, rng_);
     ParticleSet next;
-    std::vector<double> ll_next;
+    std::vector<double> ll_next, prior_next;
     for (int i : idx) {
       next.push_back(particles_.poses[i]);
       ll_next.push_back(ll[i]);
+      prior_next.push_back(prior[i]);
     }
     particles_ = std::move(next);
     ll = std::move(ll_next);
+    prior = std::move(prior_next);
     move_step(samples, ll, 1.0 - remaining);
+    update_increment();
   }
   return stages;
 }

@@ -67,8 +67,10 @@ struct RecoveryOptions {
   // only the previous round's winners (at most inject_centres of them) carried on: the best of a few
   // hundred noisy places wins one scan by selection alone far more often than the best of twenty wins
   // twice. A tracked robot that sees a poor scan (image-path depth noise at 25 m, a turn into a street of
-  // trees) is not traded for a far place that fit one or two scans by chance.
-  int confirmations = 2;
+  // trees) is not traded for a far place that fit one or two scans by chance. Four: on the campus suite, two
+  // let a far place that fitted a stretch of clutter for three scans take over (seed 3, scan 38), while
+  // a real kidnap still re-converges 4-10 scans after it.
+  int confirmations = 4;
 };
 
 struct LocalizerOptions {
