@@ -292,7 +292,7 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
     normalized_weights(particles_.log_weights, w);
     // Steps keep the conditional ESS at the target (tempering.hpp).
     const double dbeta =
-        stages < t.max_stages ? tempering_step(w, increment, 1.0, remaining, t.stage_ess) : remaining;
+        stages < t.max_stages ? tempering_step(w, increment, remaining, t.stage_ess) : remaining;
     for (int i = 0; i < n; ++i) particles_.log_weights[i] += dbeta * increment[i];
     remaining -= dbeta;
     if (remaining <= 1e-9) break;

@@ -18,14 +18,14 @@ double conditional_ess(std::span<const double> weights, std::span<const double> 
   return b > 0 ? static_cast<double>(ll.size()) * a * a / b : 0.0;
 }
 
-double tempering_step(std::span<const double> weights, std::span<const double> ll, double evidence,
-                      double remaining, double target_fraction, double min_step) {
-  const double target = target_fraction * static_cast<double>(ll.size());
-  if (conditional_ess(weights, ll, remaining * evidence) >= target) return remaining;
+double tempering_step(std::span<const double> weights, std::span<const double> increment, double remaining,
+                      double target_fraction, double min_step) {
+  const double target = target_fraction * static_cast<double>(increment.size());
+  if (conditional_ess(weights, increment, remaining) >= target) return remaining;
   double lo = 0, hi = remaining;
   for (int it = 0; it < 30; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (conditional_ess(weights, ll, mid * evidence) >= target ? lo : hi) = mid;
+    (conditional_ess(weights, increment, mid) >= target ? lo : hi) = mid;
   }
   return std::min(remaining, std::max(lo, min_step));
 }

@@ -12,10 +12,10 @@ namespace lineloc {
 // the current weights' own spread (particles injected behind the others, prior-weighted start particles).
 double conditional_ess(std::span<const double> weights, std::span<const double> ll, double scale);
 
-// The largest step in (0, remaining] of the tempering exponent whose conditional ESS stays at or above
-// target_fraction * n (bisection; the CESS does not increase with the step). Returns `remaining` when the
-// whole of it keeps the target, and at least min_step otherwise.
-double tempering_step(std::span<const double> weights, std::span<const double> ll, double evidence,
-                      double remaining, double target_fraction, double min_step = 1e-4);
+// The largest step in (0, remaining] of the tempering exponent whose conditional ESS, for log-weight
+// increments step * increment, stays at or above target_fraction * n (bisection; the CESS does not increase
+// with the step). Returns `remaining` when the whole of it keeps the target, and at least min_step otherwise.
+double tempering_step(std::span<const double> weights, std::span<const double> increment, double remaining,
+                      double target_fraction, double min_step = 1e-4);
 
 }  // namespace lineloc

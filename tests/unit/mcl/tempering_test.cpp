@@ -60,7 +60,7 @@ TEST(TemperingStep, AnnealingFromUniformWeightsHandsTheScanToParticlesThatStartB
   std::vector<double> increment(s.ll.size());
   for (size_t i = 0; i < increment.size(); ++i) increment[i] = Injection::kEvidence * s.ll[i] + s.prior[i];
   const std::vector<double> zeros(s.ll.size(), 0.0), uniform(s.ll.size(), 1.0 / s.ll.size());
-  const double step = tempering_step(uniform, increment, 1.0, 1.0, 0.5);
+  const double step = tempering_step(uniform, increment, 1.0, 0.5);
   EXPECT_GT(Injection::injected_share(zeros, increment, step), 0.5);
   // Starting from the penalised weights instead, the first step leaves the newcomers a sliver that the
   // resampling between stages all but discards.
@@ -68,7 +68,7 @@ TEST(TemperingStep, AnnealingFromUniformWeightsHandsTheScanToParticlesThatStartB
   normalized_weights(s.prior, w);
   std::vector<double> scan_only(s.ll.size());
   for (size_t i = 0; i < scan_only.size(); ++i) scan_only[i] = Injection::kEvidence * s.ll[i];
-  const double naive = tempering_step(w, scan_only, 1.0, 1.0, 0.5);
+  const double naive = tempering_step(w, scan_only, 1.0, 0.5);
   EXPECT_LT(Injection::injected_share(s.prior, scan_only, naive), 0.01);
 }
 
@@ -77,15 +77,20 @@ TEST(TemperingStep, KeepsTheConditionalEssAtTheTargetWhenTheScanIsSharp) {
   for (int i = 0; i < 400; ++i) ll.push_back(-0.01 * i);  // a spread of 4 nats per sample
   const std::vector<double> uniform(ll.size(), 1.0 / ll.size());
   const double evidence = 30.0;
-  const double step = tempering_step(uniform, ll, evidence, 1.0, 0.5);
+  auto scaled = [&](double by) {
+    std::vector<double> out;
+    for (double x : ll) out.push_back(by * x);
+    return out;
+  };
+  const double step = tempering_step(uniform, scaled(evidence), 1.0, 0.5);
   ASSERT_LT(step, 1.0);
   EXPECT_NEAR(conditional_ess(uniform, ll, step * evidence), 200.0, 1.0);
   // A flat scan is applied whole.
   const std::vector<double> flat(400, -1.0);
-  EXPECT_EQ(tempering_step(uniform, flat, evidence, 0.7, 0.5), 0.7);
+  EXPECT_EQ(tempering_step(uniform, flat, 0.7, 0.5), 0.7);
   // Never more than what remains, never less than the floor.
-  EXPECT_LE(tempering_step(uniform, ll, evidence, 5e-5, 0.5), 5e-5);
-  EXPECT_GE(tempering_step(uniform, ll, 1e6, 1.0, 0.99), 1e-4);
+  EXPECT_LE(tempering_step(uniform, scaled(evidence), 5e-5, 0.5), 5e-5);
+  EXPECT_GE(tempering_step(uniform, scaled(1e6), 1.0, 0.99), 1e-4);
 }
 
 }  // namespace
