@@ -58,9 +58,11 @@ if(TEST integration.replay_soak)
   # `bash tests/integration/replay_soak.sh build/linelocd build/lineloc .` (BENCHMARKS.md).
   set_tests_properties(integration.replay_soak PROPERTIES ENVIRONMENT "SCANS=150")
 endif()
-foreach(real_time integration.sim_route integration.sim_faults integration.record_replay)
+foreach(real_time integration.sim_route integration.sim_faults integration.record_replay integration.socket_service)
   if(TEST ${real_time})
-    # Real time: the route's stand times must hold a six-view sweep with renders, so nothing runs beside it.
+    # Real time: the route's stand times must hold a six-view sweep with renders, and socket_service judges
+    # every POSE's delay against a 10 ms bound, so nothing runs beside them (a CI run with replay_soak and
+    # record_replay beside socket_service saw 36 of 13868 POSE lines 10-12 ms late).
     set_tests_properties(${real_time} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endforeach()
