@@ -185,6 +185,14 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   }
   std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
                                                     options_.global_search, executor_);
+  if (rec.near_radius > 0) {
+    const Vec2 c = estimate().pose.translation();
+    const SearchRegion near{Box2{c.array() - rec.near_radius, c.array() + rec.near_radius}, c,
+                            rec.near_radius};
+    const std::vector<Candidate> nearby =
+        global_search(model_->likelihood(), samples, near, rec.near_search, executor_);
+    candidates.insert(candidates.end(), nearby.begin(), nearby.end());
+  }
   report.searched = static_cast<int>(candidates.size());
   if (candidates.empty()) return;
   ParticleSet probe;

@@ -71,6 +71,13 @@ struct RecoveryOptions {
   // let a far place that fitted a stretch of clutter for three scans take over (seed 3, scan 38), while
   // a real kidnap still re-converges 4-10 scans after it.
   int confirmations = 4;
+  // Besides the whole map, recovery searches this far around the tracked estimate on a finer grid: a robot
+  // that is lost is far more often lost nearby (a kidnap of tens of metres, a heading flip, a drift along
+  // a street) than anywhere, and the coarse whole-map grid rarely puts a candidate close enough to the
+  // true place for the fine likelihood to rank it first. 0 = the whole-map search only.
+  double near_radius = 100.0;
+  GlobalSearchOptions near_search{
+      .position_step = 1.0, .heading_step_deg = 3.0, .sigma = 1.5, .max_samples = 160, .top_k = 3000};
 };
 
 struct LocalizerOptions {

@@ -116,9 +116,10 @@ namespace {
 
 // Tracks at A, then is carried to B without odometry; returns the scan (counted from the kidnap) at which
 // recovery first injected particles, and whether the filter ended at B.
-std::pair<int, bool> scans_until_injection(int confirmations) {
+std::pair<int, bool> scans_until_injection(int confirmations,
+                                           const LocalizerOptions& base = small_options()) {
   const LineMap map = testing::synthetic_city();
-  LocalizerOptions o = small_options();
+  LocalizerOptions o = base;
   o.recovery.confirmations = confirmations;
   auto loc = Localizer::create(map, o, 11, serial_executor());
   if (!loc.ok()) return {-2, false};
@@ -143,6 +144,34 @@ TEST(LocalizerRecovery, AChallengerMustWinTheConfiguredNumberOfScansBeforeInject
   EXPECT_EQ(twice, once + 1);
   EXPECT_TRUE(found_once);
   EXPECT_TRUE(found_twice);
+}
+
+TEST(LocalizerRecovery, SearchesNearTheLostEstimateOnAFinerGrid) {
+  // A whole-map search too coarse to nominate the place the robot was carried to (70 m away).
+  LocalizerOptions coarse = small_options();
+  coarse.global_search.position_step = 9.0;
+  coarse.global_search.heading_step_deg = 30.0;
+  coarse.global_search.top_k = 20;
+  LocalizerOptions whole_map_only = coarse;
+  whole_map_only.recovery.near_radius = 0;
+  EXPECT_FALSE(scans_until_injection(2, whole_map_only).second);
+  // The near search (100 m around the estimate, 1 m / 3 deg) finds it.
+  EXPECT_TRUE(scans_until_injection(2, coarse).second);
+}
+
+TEST(LocalizerRecovery, NearSearchOptionsAreValidated) {
+  auto bad = localizer_options_from_yaml(YAML::Load("recovery: {near_radius: -1}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("near_radius"), std::string::npos) << bad.error().message;
+  auto step =
+      localizer_options_from_yaml(YAML::Load("recovery: {near_search: {position_step: 0}}\n"), "c.yaml");
+  ASSERT_FALSE(step.ok());
+  EXPECT_NE(step.error().message.find("recovery.near_"), std::string::npos) << step.error().message;
+  auto good = localizer_options_from_yaml(
+      YAML::Load("recovery: {near_radius: 60, near_search: {top_k: 500}}\n"), "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_EQ(good->recovery.near_radius, 60.0);
+  EXPECT_EQ(good->recovery.near_search.top_k, 500);
 }
 
 TEST(LocalizerRecovery, ConfirmationsBelowOneAreRejected) {
