@@ -86,6 +86,10 @@ SearchRegion whole_map(const DistanceField& field) {
   return SearchRegion{field.map_extent(), std::nullopt, 0};
 }
 
+SearchRegion disc_around(const Vec2& centre, double radius) {
+  return SearchRegion{Box2{centre.array() - radius, centre.array() + radius}, centre, radius};
+}
+
 }  // namespace
 
 void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& report) {
@@ -95,8 +99,7 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
   if (local) {
     const double radius =
         std::max(options_.local_search_sigmas * pending_init_->sigma_xy, 2 * so.position_step);
-    const Vec2 c(pending_init_->x, pending_init_->y);
-    region = SearchRegion{Box2{c.array() - radius, c.array() + radius}, c, radius};
+    region = disc_around(Vec2(pending_init_->x, pending_init_->y), radius);
   }
   std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, region, so, executor_);
   if (local && pending_init_->theta) {
@@ -186,11 +189,9 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
                                                     options_.global_search, executor_);
   if (rec.near_radius > 0) {
-    const Vec2 c = estimate().pose.translation();
-    const SearchRegion near{Box2{c.array() - rec.near_radius, c.array() + rec.near_radius}, c,
-                            rec.near_radius};
-    const std::vector<Candidate> nearby =
-        global_search(model_->likelihood(), samples, near, rec.near_search, executor_);
+    const std::vector<Candidate> nearby = global_search(
+        model_->likelihood(), samples, disc_around(estimate().pose.translation(), rec.near_radius),
+        rec.near_search, executor_);
     candidates.insert(candidates.end(), nearby.begin(), nearby.end());
   }
   report.searched = static_cast<int>(candidates.size());
