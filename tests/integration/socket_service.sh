@@ -34,7 +34,7 @@ start_daemon
 { "$lineloc" watch --socket "$sock" --json || true; } | grep -m1 '"source":"scan"' >/dev/null  # watch ends by SIGPIPE
 
 echo "== 64 watchers, the 65th refused, a slow client dropped"
-python3 "$src/tests/integration/socket_limits.py" "$sock" --duration 12
+python3 "$src/tests/integration/socket_limits.py" "$sock" --control 4
 
 echo "== bad requests"
 python3 - "$sock" <<'PY'
