@@ -60,8 +60,14 @@ void BM_FieldLikelihood(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(lik.score(scan, poses[i++ % poses.size()]));
   }
-  state.counters["samples"] = scan.size();
+  // A pose's cost covers its samples and the free cells of the see-through penalty; ns_per_sample charges
+  // it all to the samples (the cost per particle-sample), ns_per_lookup spreads it over both.
+  state.counters["samples"] = scan.samples;
+  state.counters["free_cells"] = scan.size() - scan.samples;
   state.counters["ns_per_sample"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * scan.samples,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_lookup"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * scan.size(),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }

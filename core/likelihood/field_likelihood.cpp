@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
+#include <utility>
 
 namespace lineloc {
 
@@ -27,6 +30,10 @@ Status validate(const FieldLikelihoodOptions& o) {
   if (!(o.map_sigma >= 0)) return Error{"likelihood.map_sigma must be >= 0"};
   if (!(o.floor > 0 && o.floor < 1)) return Error{"likelihood.floor must be in (0,1)"};
   if (!(o.inside_penalty >= 0)) return Error{"likelihood.inside_penalty must be >= 0"};
+  if (!(o.see_through_penalty >= 0)) return Error{"likelihood.see_through_penalty must be >= 0"};
+  if (!(o.free_cell > 0)) return Error{"likelihood.free_cell must be positive"};
+  if (!(o.free_clearance >= 0)) return Error{"likelihood.free_clearance must be >= 0"};
+  if (!(o.free_ratio >= 0)) return Error{"likelihood.free_ratio must be >= 0"};
   return ok_status();
 }
 
@@ -73,7 +80,46 @@ PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sig
     total += s.weight;
   }
   p.inv_total_weight = total > 0 ? 1.0 / total : 0.0;
+  p.samples = p.size();
+  append_free_cells(samples, p);
   return p;
+}
+
+void FieldLikelihood::append_free_cells(const ScanSamples& samples, PreparedScan& p) const {
+  const int budget = static_cast<int>(options_.free_ratio * static_cast<double>(samples.samples.size()));
+  if (!(options_.see_through_penalty > 0) || budget <= 0) return;
+  // Walk each ray at half a cell per step and keep each robot-frame cell once, in the order first met.
+  const double cell = options_.free_cell, step = 0.5 * cell;
+  std::unordered_set<uint64_t> seen;
+  std::vector<std::pair<float, float>> cells;
+  for (const ScanSample& s : samples.samples) {
+    const double r = std::hypot(s.x, s.y);
+    const double stop =
+        r - std::max(options_.free_clearance, 3.0 * (sigma_for_sample(s) - options_.map_sigma));
+    if (!(r > 0) || stop <= step) continue;
+    const double ux = s.x / r, uy = s.y / r;
+    for (double d = step; d <= stop; d += step) {
+      const int64_t cx = static_cast<int64_t>(std::floor(d * ux / cell));
+      const int64_t cy = static_cast<int64_t>(std::floor(d * uy / cell));
+      if (!seen.insert((static_cast<uint64_t>(cx) << 32) ^ static_cast<uint32_t>(cy)).second) continue;
+      cells.emplace_back(static_cast<float>((static_cast<double>(cx) + 0.5) * cell),
+                         static_cast<float>((static_cast<double>(cy) + 0.5) * cell));
+    }
+  }
+  if (cells.empty()) return;
+  const int row = static_cast<int>(p.lut.size());
+  for (int q = 0; q < 256; ++q)
+    p.lut.push_back((q & DistanceField::kInsideBit) ? static_cast<float>(-options_.see_through_penalty)
+                                                    : 0.0f);
+  // An even stride over the cells when there are more than the budget: every direction keeps its share.
+  const double stride = std::max(1.0, static_cast<double>(cells.size()) / budget);
+  for (double i = 0; i < static_cast<double>(cells.size()); i += stride) {
+    const auto& [x, y] = cells[static_cast<size_t>(i)];
+    p.x.push_back(x);
+    p.y.push_back(y);
+    p.weight.push_back(1.0f);
+    p.lut_offset.push_back(row);
+  }
 }
 
 double FieldLikelihood::score(const PreparedScan& scan, const Pose2& pose) const {

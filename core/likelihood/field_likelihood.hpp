@@ -2,7 +2,8 @@
 // by its distance to the nearest map wall under a Gaussian whose width grows with range like stereo depth
 // error, sigma = max(min_sigma, sigma_Z) + map_sigma, mixed with a uniform floor so that trees,
 // missing buildings and map errors of a few metres cost a bounded amount instead of vetoing a pose; samples
-// deep inside a building cost a bounded penalty more (the camera does not see through walls).
+// deep inside a building cost a bounded penalty more (the camera does not see through walls), and so do
+// the cells of free space the scan's rays cross where a pose lays them deep inside a building.
 // A scan's score for a pose is the weight-averaged log-likelihood per sample (see MclOptions::evidence for
 // how that becomes a particle weight). sigma_Z is the sample's own depth sigma when its points carry one
 // (the image path: measured at the rectified f and B of the views), else the range formula
@@ -32,6 +33,17 @@ struct FieldLikelihoodOptions {
   // points inside buildings is wrong, whatever walls its other points happen to touch. Bounded, because a
   // badly drawn building can put a true wall a couple of metres inside the drawn one.
   double inside_penalty = 3.0;
+  // Negative evidence along the rays: the camera saw free space from the robot to each sample, so a pose
+  // that lays a ray through a building is wrong even when the sample itself lands in the street beyond
+  // (the inside penalty above sees only where a ray ends). Each free cell the scan's rays cross (robot
+  // frame, free_cell metres, stopping free_clearance or three depth sigmas short of the sample) costs this
+  // many nats when it lands deep inside a building: the cost grows with the building area the scan claims
+  // to see through. Cells deep inside need more than a metre of error (DistanceField::inside_margin), so a
+  // building drawn a couple of metres off costs a little along its edge. 0 turns it off.
+  double see_through_penalty = 1.0;
+  double free_cell = 1.0;       // metres
+  double free_clearance = 1.5;  // metres short of the sample, at least
+  double free_ratio = 0.5;      // at most this many free cells per sample (the cost of a pose grows by it)
 };
 
 Status validate(const FieldLikelihoodOptions& options);
@@ -39,11 +51,14 @@ Status validate(const FieldLikelihoodOptions& options);
 // A scan prepared for repeated scoring: flat arrays and a per-sample offset into a log-likelihood table
 // indexed by quantized distance, so scoring a pose is one transform, one byte load and one float load per
 // sample.
+// The free cells of see_through_penalty are appended after the samples, with a table row of their own (0,
+// or -see_through_penalty deep inside); `samples` counts the samples before them.
 struct PreparedScan {
   std::vector<float> x, y, weight;
   std::vector<int> lut_offset;
-  std::vector<float> lut;  // bins x 256 log-likelihoods
-  double inv_total_weight = 0;
+  std::vector<float> lut;       // bins x 256 log-likelihoods
+  double inv_total_weight = 0;  // of the samples: a free cell costs, it does not dilute
+  int samples = 0;
   int size() const { return static_cast<int>(x.size()); }
 };
 
@@ -65,6 +80,8 @@ class FieldLikelihood {
   double sigma_for_sample(const ScanSample& sample) const;
 
  private:
+  void append_free_cells(const ScanSamples& samples, PreparedScan& scan) const;
+
   const DistanceField& field_;
   FieldLikelihoodOptions options_;
 };

@@ -67,7 +67,11 @@ TEST(FieldLikelihood, PeaksAtTheTruePose) {
   const LineMap map = testing::synthetic_city();
   auto field = DistanceField::build(map, DistanceFieldOptions{});
   ASSERT_TRUE(field.ok());
-  FieldLikelihood lik(*field, FieldLikelihoodOptions{});
+  // ideal_scan has no occlusion: it holds walls behind buildings, whose rays the see-through penalty
+  // rightly charges. Here only the distance term is judged.
+  FieldLikelihoodOptions o;
+  o.see_through_penalty = 0;
+  FieldLikelihood lik(*field, o);
   const Pose2 truth{70.0, 70.0, 0.4};
   const ScanSamples samples = make_scan_samples(testing::ideal_scan(map, truth), ScanSampleOptions{});
   ASSERT_GT(samples.samples.size(), 100u);
@@ -161,6 +165,50 @@ TEST(FieldLikelihood, UsesTheSamplesOwnSigmaWhenItHasOne) {
   // for y = 46.5.
   EXPECT_GT(score_at(2.0f, 46.5), score_at(0.0f, 46.5) + 0.5);
   EXPECT_NEAR(score_at(2.0f, 45.0), score_at(0.0f, 45.0), 0.05);
+}
+
+TEST(FieldLikelihood, RaysThroughABuildingCostTheSeeThroughPenalty) {
+  // A 20 x 20 m block; two samples 30 m ahead of the robot. Facing +x from (-5, 10) the rays cross the
+  // block and end in the street beyond it, 5 m past its far wall (x = 25); facing -x from (55, 10) the
+  // same samples end 5 m short of its near wall (x = 20), with the street all the way. Both poses put the
+  // samples 5 m from the nearest wall, so only the rays tell them apart.
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, 10.0, ""});
+  auto field = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(field.ok());
+  ScanSamples two;
+  two.samples.push_back({30.0f, 0.0f, 1.0f, 30.0f});
+  two.samples.push_back({30.0f, 0.5f, 1.0f, 30.0f});
+  two.total_weight = 2;
+  FieldLikelihoodOptions o;
+  o.free_ratio = 20;  // room for every free cell of the two rays
+  FieldLikelihood lik(*field, o);
+  const PreparedScan scan = lik.prepare(two);
+  EXPECT_EQ(scan.samples, 2);
+  ASSERT_GT(scan.size(), 20);  // one cell per metre along about 26 m
+  const double through = lik.score(scan, Pose2{-5.0, 10.0, 0.0});
+  const double short_of = lik.score(scan, Pose2{55.0, 10.0, M_PI});
+  // The rays cross 18 m of the block's deep inside (1 m margins) in one row of cells: about 18 cells, each
+  // costing see_through_penalty, over a total sample weight of 2.
+  EXPECT_NEAR(short_of - through, 18.0 * o.see_through_penalty / 2.0, 1.5);
+  o.see_through_penalty = 0;
+  FieldLikelihood off(*field, o);
+  const PreparedScan plain = off.prepare(two);
+  EXPECT_EQ(plain.size(), 2);
+  EXPECT_NEAR(off.score(plain, Pose2{-5.0, 10.0, 0.0}), off.score(plain, Pose2{55.0, 10.0, M_PI}), 0.05);
+}
+
+TEST(FieldLikelihood, SeeThroughOptionsAreValidated) {
+  FieldLikelihoodOptions o;
+  EXPECT_TRUE(validate(o).ok());
+  o.free_cell = 0;
+  EXPECT_FALSE(validate(o).ok());
+  o = {};
+  o.see_through_penalty = -1;
+  EXPECT_FALSE(validate(o).ok());
+  o = {};
+  o.free_ratio = -0.1;
+  EXPECT_FALSE(validate(o).ok());
 }
 
 }  // namespace

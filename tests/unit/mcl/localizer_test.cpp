@@ -174,6 +174,18 @@ TEST(LocalizerRecovery, NearSearchOptionsAreValidated) {
   EXPECT_EQ(good->recovery.near_search.top_k, 500);
 }
 
+TEST(LocalizerOptionsYaml, SeeThroughKeysAreReadAndValidated) {
+  auto bad = localizer_options_from_yaml(YAML::Load("likelihood: {free_cell: 0}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("free_cell"), std::string::npos) << bad.error().message;
+  auto good = localizer_options_from_yaml(
+      YAML::Load("likelihood: {see_through_penalty: 2, free_ratio: 0.25, free_clearance: 3}\n"), "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_EQ(good->likelihood.see_through_penalty, 2.0);
+  EXPECT_EQ(good->likelihood.free_ratio, 0.25);
+  EXPECT_EQ(good->likelihood.free_clearance, 3.0);
+}
+
 TEST(LocalizerRecovery, ConfirmationsBelowOneAreRejected) {
   auto bad = localizer_options_from_yaml(YAML::Load("recovery: {confirmations: 0}\n"), "c.yaml");
   ASSERT_FALSE(bad.ok());
