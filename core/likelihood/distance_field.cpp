@@ -38,15 +38,6 @@ Result<DistanceField> DistanceField::build(const LineMap& map, const DistanceFie
                  " cells at resolution " + std::to_string(options.resolution) + " m"};
   }
   const int w = static_cast<int>(f.width_), h = static_cast<int>(f.height_);
-  // Walls are zero pixels; distanceTransform measures every pixel's distance to the nearest one.
-  cv::Mat free_space(h, w, CV_8U, cv::Scalar(255));
-  for (const Segment& s : walls) {
-    cv::line(free_space, to_pixel(s.a, f.origin_, f.inv_resolution_),
-             to_pixel(s.b, f.origin_, f.inv_resolution_), cv::Scalar(0), 1, cv::LINE_8);
-  }
-  cv::Mat dist;
-  cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  free_space.release();
   cv::Mat inside(h, w, CV_8U, cv::Scalar(0));
   std::vector<cv::Point> ring;
   // Outer rings first, then inner rings (courtyards, ids ".../inner/N" from the importer) cleared again.
@@ -60,6 +51,25 @@ Result<DistanceField> DistanceField::build(const LineMap& map, const DistanceFie
       }
     }
   }
+  // Walls are zero pixels; distanceTransform measures every pixel's distance to the nearest one.
+  cv::Mat free_space(h, w, CV_8U, cv::Scalar(255));
+  for (const Segment& s : walls) {
+    cv::line(free_space, to_pixel(s.a, f.origin_, f.inv_resolution_),
+             to_pixel(s.b, f.origin_, f.inv_resolution_), cv::Scalar(0), 1, cv::LINE_8);
+  }
+  if (options.hide_interior_walls) {
+    // A wall pixel stays only when open ground lies within interior_wall_reach of it.
+    const int reach =
+        std::max(1, static_cast<int>(std::lround(options.interior_wall_reach * f.inv_resolution_)));
+    cv::Mat open_ground = (inside == 0);
+    cv::Mat near_open;
+    cv::dilate(open_ground, near_open,
+               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * reach + 1, 2 * reach + 1)));
+    free_space.setTo(255, near_open == 0);
+  }
+  cv::Mat dist;
+  cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  free_space.release();
   const float to_steps = static_cast<float>(options.resolution / options.distance_step);
   const float inside_px = static_cast<float>(options.inside_margin * f.inv_resolution_);
   f.cells_.resize(static_cast<size_t>(f.width_ * f.height_));

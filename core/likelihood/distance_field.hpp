@@ -20,6 +20,13 @@ struct DistanceFieldOptions {
   double margin = 45.0;          // metres of field around the map's extent (points seen beyond the map)
   double inside_margin = 1.0;    // a cell is "deep inside" a building when inside and this far from walls
   long max_cells = 400'000'000;  // refuse maps whose field would exceed this many cells
+  // A wall between two buildings that touch (the party walls of a row of houses, a building's parts drawn
+  // as separate outlines) cannot be seen from the street, yet a point-to-nearest-wall field counts it like
+  // a facade: a block of many small outlines is then a dense mesh of walls that any scan fits well, and
+  // recovery picked such blocks over the true place. true: walls with no open ground (outside every
+  // building) within interior_wall_reach are left out of the field; their cells become "inside".
+  bool hide_interior_walls = true;
+  double interior_wall_reach = 0.4;  // metres
 };
 
 class DistanceField {

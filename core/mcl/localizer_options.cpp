@@ -64,6 +64,9 @@ Status validate(const LocalizerOptions& o) {
   }
   if (!(o.local_search_sigmas > 0)) return Error{"localization.local_search_sigmas must be positive"};
   if (!(o.inside_penalty >= 0)) return Error{"localization.inside_penalty must be >= 0"};
+  if (!(o.field.interior_wall_reach > 0 && o.field.interior_wall_reach <= 5.0)) {
+    return Error{"localization.field.interior_wall_reach must be in (0, 5] metres"};
+  }
   if (!(o.field.resolution > 0 && o.field.resolution <= 1.0)) {
     return Error{"localization.field.resolution must be in (0, 1] metres"};
   }

@@ -32,6 +32,40 @@ TEST(DistanceField, CourtyardsOfInnerRingsAreNotInside) {
   EXPECT_FALSE(f->deep_inside(15.0, 15.0));
 }
 
+TEST(DistanceField, AWallBetweenTwoTouchingBuildingsIsNotInTheField) {
+  // Two houses sharing the wall x = 10, 0 <= y <= 10.
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 10.0, "way/1"});
+  map.polygons.push_back({{{10, 0}, {20, 0}, {20, 10}, {10, 10}}, 10.0, "way/2"});
+  auto hidden = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(hidden.ok()) << hidden.error().message;
+  // The shared wall is gone: its middle is 5 m from the nearest facade, and deep inside.
+  EXPECT_NEAR(hidden->distance_at(10.0, 5.0), 5.0, 0.25);
+  EXPECT_TRUE(hidden->deep_inside(10.0, 5.0));
+  // Where it meets the street it is still part of the facade, and the facades are untouched.
+  EXPECT_LT(hidden->distance_at(10.0, -0.05), 0.25);
+  EXPECT_NEAR(hidden->distance_at(10.0, -3.0), 3.0, 0.25);
+  EXPECT_NEAR(hidden->distance_at(5.0, 12.0), 2.0, 0.25);
+  DistanceFieldOptions all;
+  all.hide_interior_walls = false;
+  auto shown = DistanceField::build(map, all);
+  ASSERT_TRUE(shown.ok());
+  EXPECT_LT(shown->distance_at(10.0, 5.0), 0.25);
+  EXPECT_FALSE(shown->deep_inside(10.0, 5.0));
+}
+
+TEST(DistanceField, WallsAcrossANarrowGapStayInTheField) {
+  // Two houses a metre apart: both walls of the gap face open ground.
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 10.0, "way/1"});
+  map.polygons.push_back({{{11, 0}, {21, 0}, {21, 10}, {11, 10}}, 10.0, "way/2"});
+  auto f = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(f.ok());
+  EXPECT_LT(f->distance_at(10.0, 5.0), 0.25);
+  EXPECT_LT(f->distance_at(11.0, 5.0), 0.25);
+  EXPECT_NEAR(f->distance_at(10.5, 5.0), 0.5, 0.25);
+}
+
 TEST(FieldLikelihood, SamplesDeepInsideABuildingCostThePenalty) {
   LineMap map;
   map.polygons.push_back({{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, 10.0, ""});

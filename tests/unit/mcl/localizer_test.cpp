@@ -186,6 +186,17 @@ TEST(LocalizerOptionsYaml, SeeThroughKeysAreReadAndValidated) {
   EXPECT_EQ(good->likelihood.free_clearance, 3.0);
 }
 
+TEST(LocalizerOptionsYaml, InteriorWallKeysAreReadAndValidated) {
+  auto bad = localizer_options_from_yaml(YAML::Load("field: {interior_wall_reach: 0}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("interior_wall_reach"), std::string::npos) << bad.error().message;
+  auto good = localizer_options_from_yaml(
+      YAML::Load("field: {hide_interior_walls: false, interior_wall_reach: 1.5}\n"), "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_FALSE(good->field.hide_interior_walls);
+  EXPECT_EQ(good->field.interior_wall_reach, 1.5);
+}
+
 TEST(LocalizerRecovery, ConfirmationsBelowOneAreRejected) {
   auto bad = localizer_options_from_yaml(YAML::Load("recovery: {confirmations: 0}\n"), "c.yaml");
   ASSERT_FALSE(bad.ok());
