@@ -33,6 +33,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   ever_converged_ = false;
   last_converged_ = false;
   challengers_ = ParticleSet{};
+  challenger_score_.clear();
   challenger_wins_ = 0;
   w_slow_ = w_fast_ = 0;
   particles_.clear();
@@ -139,51 +140,74 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   };
   std::vector<double> ll;
   if (!challengers_.poses.empty()) {
-    // Jittered copies cover the odometry's error since the challengers were found.
+    // Each challenger is followed on its own: the best of its jittered copies (the odometry's error since
+    // the last scan) is its pose at this scan, and what it beat the tracked fit by is added to its score.
+    // Challengers are ranked by that sum over all the scans since their nomination, not by this scan's fit
+    // alone: among hundreds of places one far place fits any one scan best by chance far more often than
+    // it fits them all best, and ranking scan by scan let such places push the true one out of the cut.
+    const size_t n = challengers_.poses.size();
+    const size_t copies = static_cast<size_t>(rec.challenger_jitter) + 1;
     ParticleSet probe;
     std::normal_distribution<double> g(0.0, 1.0);
     for (const Pose2& c : challengers_.poses) {
       probe.push_back(c);
-      for (int k = 0; k < rec.challenger_jitter; ++k) {
+      for (size_t k = 1; k < copies; ++k) {
         probe.push_back(
             {c.x + 0.5 * g(rng_), c.y + 0.5 * g(rng_), wrap_angle(c.theta + deg2rad(3.0) * g(rng_))});
       }
     }
-    const double best = best_of(probe, ll);
-    report.challenger_gain = best - report.fit_best;
+    score(samples, probe, ll);
+    std::vector<Pose2> survivors;
+    std::vector<double> totals;
+    double best_gain = -1e300;
+    for (size_t j = 0; j < n; ++j) {
+      const auto first = ll.begin() + static_cast<long>(j * copies);
+      const size_t b = j * copies + static_cast<size_t>(std::max_element(first, first + copies) - first);
+      const double gain = ll[b] - report.fit_best;
+      best_gain = std::max(best_gain, gain);
+      if (gain < rec.min_gain) continue;  // a challenger must beat the track at every scan
+      survivors.push_back(probe.poses[b]);
+      totals.push_back(challenger_score_[j] + gain);
+    }
+    report.challenger_gain = best_gain;
     challengers_ = ParticleSet{};
+    challenger_score_.clear();
     const int wins = challenger_wins_ + 1;
     challenger_wins_ = 0;
-    if (report.challenger_gain >= rec.min_gain) {
-      std::vector<Pose2> top;
-      for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
-        if (ll[i] - report.fit_best < rec.min_gain) break;
-        top.push_back(probe.poses[i]);
-      }
+    if (!survivors.empty()) {
       // Negative evidence: the challenger's own visible walls must be confirmed by the scan at least as
       // well as the tracked estimate's are.
-      std::vector<double> cov(top.size() + 1);
-      std::vector<Pose2> asked = top;
-      asked.push_back(estimate().pose);
-      model_->coverage_all(asked, cov, executor_);
-      report.coverage_tracked = cov.back();
-      // `top` is best first by fit: the centres are the best-fitting challengers that pass the coverage
-      // check.
-      std::vector<Pose2> centres;
-      for (size_t i = 0; i < top.size(); ++i) {
+      std::vector<double> cov;
+      const double cov_track = coverage_beside_track(survivors, cov);
+      report.coverage_tracked = cov_track;
+      std::vector<double> ranked(totals.size(), -1e300);
+      for (size_t i = 0; i < survivors.size(); ++i) {
         report.coverage_challenger = std::max(report.coverage_challenger, cov[i]);
-        const bool confirmed = cov[i] >= cov.back() + rec.min_coverage_gain;
-        if (confirmed && centres.size() < static_cast<size_t>(rec.inject_centres)) centres.push_back(top[i]);
+        if (cov[i] >= cov_track + rec.min_coverage_gain) ranked[i] = totals[i];
       }
-      if (wins < rec.confirmations && !centres.empty()) {
-        // Not yet: the winners alone go on to the next scan.
-        for (const Pose2& c : centres) challengers_.push_back(c);
+      const bool done = wins >= rec.confirmations;
+      // Carried on: every confirmed survivor (up to `challengers`); injected around: the best few.
+      const size_t keep =
+          done ? static_cast<size_t>(rec.inject_centres) : static_cast<size_t>(rec.challengers);
+      std::vector<Pose2> centres;
+      std::vector<double> centre_totals;
+      for (size_t i : best_first(ranked, keep)) {
+        if (ranked[i] <= -1e300) break;
+        centres.push_back(survivors[i]);
+        centre_totals.push_back(totals[i]);
+      }
+      if (!centres.empty() && !done) {
+        // Not yet: the survivors go on to the next scan.
+        for (size_t i = 0; i < centres.size(); ++i) challengers_.push_back(centres[i]);
+        challenger_score_ = std::move(centre_totals);
         challenger_wins_ = wins;
         report.challengers = challengers_.size();
         return;
       }
-      inject_around(centres, share, report);
-      return;
+      if (!centres.empty()) {
+        inject_around(centres, share, report);
+        return;
+      }
     }
   }
   std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
@@ -204,8 +228,19 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
   for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
     if (ll[i] - report.fit_best < rec.min_gain) break;
     challengers_.push_back(probe.poses[i]);
+    challenger_score_.push_back(ll[i] - report.fit_best);
   }
   report.challengers = challengers_.size();
+}
+
+double Localizer::coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out) {
+  std::vector<Pose2> asked = poses;
+  asked.push_back(estimate().pose);
+  out.resize(asked.size());
+  model_->coverage_all(asked, out, executor_);
+  const double track = out.back();
+  out.pop_back();
+  return track;
 }
 
 void Localizer::inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report) {
@@ -361,6 +396,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     if (wanted) report.visible_wall = model_->visible_wall_metres(estimate().pose.translation());
     if (wanted && report.visible_wall < rec.min_visible_wall) {
       challengers_ = ParticleSet{};
+      challenger_score_.clear();
       challenger_wins_ = 0;
     }
     if (wanted && report.visible_wall >= rec.min_visible_wall) {

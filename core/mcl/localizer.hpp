@@ -61,6 +61,8 @@ class Localizer {
   Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor);
   void seed_from_search(const ScanSamples& samples, CorrectionReport& report);
   void recover(const ScanSamples& samples, double share, CorrectionReport& report);
+  // Coverage (SensorModelImpl::coverage_all) of each pose into `out`; returns the tracked estimate's.
+  double coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out);
   void inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report);
   void score(const ScanSamples& samples, const ParticleSet& set, std::vector<double>& out);
   int tempered_update(const ScanSamples& samples, std::vector<double>& ll);
@@ -80,7 +82,8 @@ class Localizer {
   // Places a global search found to fit the last scan clearly better than the tracked particles, moved
   // along with the odometry since; they become particles only if they win the next scan too.
   ParticleSet challengers_;
-  int challenger_wins_ = 0;  // scans the current challengers have won since their nomination
+  std::vector<double> challenger_score_;  // per challenger: its fit gain over the track, summed over scans
+  int challenger_wins_ = 0;               // scans the current challengers have won since their nomination
 };
 
 }  // namespace lineloc

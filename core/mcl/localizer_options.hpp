@@ -63,10 +63,10 @@ struct RecoveryOptions {
   int inject_centres = 20;    // injected particles are spread around at most this many confirmed places
   int challengers = 200;      // at most this many nominated places carried to the next scan
   int challenger_jitter = 8;  // jittered copies of each scored at the confirming scan (odometry error)
-  // Scans after the nominating one at which a challenger must beat the tracked fit again, each time with
-  // only the previous round's winners (at most inject_centres of them) carried on: the best of a few
-  // hundred noisy places wins one scan by selection alone far more often than the best of twenty wins
-  // twice. A tracked robot that sees a poor scan (image-path depth noise at 25 m, a turn into a street of
+  // Scans after the nominating one at which a challenger must beat the tracked fit again (each followed on
+  // its own, ranked by its gain summed over these scans; the best inject_centres are injected): the best of
+  // a few hundred noisy places wins one scan by selection alone far more often than it wins several. A
+  // tracked robot that sees a poor scan (image-path depth noise at 25 m, a turn into a street of
   // trees) is not traded for a far place that fit one or two scans by chance. Four: on the campus suite, two
   // let a far place that fitted a stretch of clutter for three scans take over (seed 3, scan 38), while
   // a real kidnap still re-converges 4-10 scans after it.
