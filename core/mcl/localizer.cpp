@@ -35,6 +35,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   challengers_ = ParticleSet{};
   challenger_score_.clear();
   challenger_wins_ = 0;
+  scans_since_search_ = 0;
   w_slow_ = w_fast_ = 0;
   particles_.clear();
 }
@@ -210,6 +211,7 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
       }
     }
   }
+  scans_since_search_ = 0;
   std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
                                                     options_.global_search, executor_);
   if (rec.near_radius > 0) {
@@ -387,12 +389,16 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     report.fit_best = ll.empty() ? fit : *std::max_element(ll.begin(), ll.end());
   }
   const RecoveryOptions& rec = options_.recovery;
-  if (rec.enabled && ever_converged_) {
-    const double w_avg = std::exp(report.fit);
-    w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + rec.alpha_slow * (w_avg - w_slow_);
-    w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
-    report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
-    const bool wanted = report.inject_share >= rec.min_inject || !challengers_.poses.empty();
+  ++scans_since_search_;
+  const bool audit = rec.audit_every > 0 && scans_since_search_ >= rec.audit_every;
+  if (rec.enabled && (ever_converged_ || audit)) {
+    if (ever_converged_) {
+      const double w_avg = std::exp(report.fit);
+      w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + rec.alpha_slow * (w_avg - w_slow_);
+      w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
+      report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+    }
+    const bool wanted = report.inject_share >= rec.min_inject || !challengers_.poses.empty() || audit;
     if (wanted) report.visible_wall = model_->visible_wall_metres(estimate().pose.translation());
     if (wanted && report.visible_wall < rec.min_visible_wall) {
       challengers_ = ParticleSet{};

@@ -84,6 +84,7 @@ class Localizer {
   ParticleSet challengers_;
   std::vector<double> challenger_score_;  // per challenger: its fit gain over the track, summed over scans
   int challenger_wins_ = 0;               // scans the current challengers have won since their nomination
+  int scans_since_search_ = 0;            // corrections since the last search (start or recovery)
 };
 
 }  // namespace lineloc

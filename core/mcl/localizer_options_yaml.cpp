@@ -153,6 +153,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"min_coverage_gain", &o.recovery.min_coverage_gain},
         {"min_visible_wall", &o.recovery.min_visible_wall},
         {"challengers", &o.recovery.challengers},
+        {"audit_every", &o.recovery.audit_every},
         {"inject_centres", &o.recovery.inject_centres},
         {"challenger_jitter", &o.recovery.challenger_jitter},
         {"confirmations", &o.recovery.confirmations},

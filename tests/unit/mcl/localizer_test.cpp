@@ -197,6 +197,43 @@ TEST(LocalizerOptionsYaml, InteriorWallKeysAreReadAndValidated) {
   EXPECT_EQ(good->field.interior_wall_reach, 1.5);
 }
 
+// Started confidently at the wrong place (B, heading known) while the robot stands at A: the fit never
+// drops, it is bad from the start. Returns whether the filter ends at A.
+bool finds_the_truth_after_a_wrong_start(int audit_every) {
+  const LineMap map = testing::synthetic_city();
+  LocalizerOptions o = small_options();
+  o.recovery.audit_every = audit_every;
+  o.recovery.confirmations = 1;
+  auto loc = Localizer::create(map, o, 5, serial_executor());
+  if (!loc.ok()) return false;
+  Pose2 truth{70.5, 70.5, 0.3};
+  (*loc)->reset(InitialPose{20.5, 120.5, 0.5, -1.2, 0.05});
+  CorrectionReport r;
+  for (int k = 0; k < 12; ++k) {
+    const Pose2 step{1.0, 0.0, 0.0};
+    if (k > 0) {
+      truth = truth.compose(step);
+      (*loc)->predict(step);
+    }
+    r = (*loc)->correct(testing::ideal_scan(map, truth));
+  }
+  return (r.estimate.pose.translation() - truth.translation()).norm() < 1.0;
+}
+
+TEST(LocalizerRecovery, AuditsFindTheTruthAfterAWrongStart) {
+  EXPECT_FALSE(finds_the_truth_after_a_wrong_start(0));
+  EXPECT_TRUE(finds_the_truth_after_a_wrong_start(3));
+}
+
+TEST(LocalizerRecovery, AuditIntervalIsReadAndValidated) {
+  auto bad = localizer_options_from_yaml(YAML::Load("recovery: {audit_every: -1}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("audit_every"), std::string::npos) << bad.error().message;
+  auto never = localizer_options_from_yaml(YAML::Load("recovery: {audit_every: 0}\n"), "c.yaml");
+  ASSERT_TRUE(never.ok()) << never.error().message;
+  EXPECT_EQ(never->recovery.audit_every, 0);
+}
+
 TEST(LocalizerRecovery, ConfirmationsBelowOneAreRejected) {
   auto bad = localizer_options_from_yaml(YAML::Load("recovery: {confirmations: 0}\n"), "c.yaml");
   ASSERT_FALSE(bad.ok());
