@@ -127,7 +127,8 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
   needs_init_ = false;
 }
 
-void Localizer::recover(const ScanSamples& samples, double share, CorrectionReport& report) {
+void Localizer::recover(const ScanSamples& samples, double share, bool search_whole_map,
+                        CorrectionReport& report) {
   // A scan that sees mostly clutter fits some far place better than the truth; such places do not stay
   // consistent with the odometry. So a challenger must keep winning: a global search nominates the places
   // that beat the tracked fit by min_gain, they travel with the odometry, and only if one of them (or a
@@ -212,8 +213,11 @@ void Localizer::recover(const ScanSamples& samples, double share, CorrectionRepo
     }
   }
   scans_since_search_ = 0;
-  std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
-                                                    options_.global_search, executor_);
+  std::vector<Candidate> candidates;
+  if (search_whole_map) {
+    candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
+                               options_.global_search, executor_);
+  }
   if (rec.near_radius > 0) {
     const std::vector<Candidate> nearby = global_search(
         model_->likelihood(), samples, disc_around(estimate().pose.translation(), rec.near_radius),
@@ -406,7 +410,10 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
       challenger_wins_ = 0;
     }
     if (wanted && report.visible_wall >= rec.min_visible_wall) {
-      recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject), report);
+      // An audit without a drop searches near the estimate only: the whole-map search costs seconds, and
+      // a filter that locked onto a wrong place at the start is still near the start region.
+      recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject),
+              report.inject_share >= rec.min_inject, report);
       if (report.injected > 0) {
         score(samples, particles_, ll);
         w_fast_ = w_slow_;  // one injection per drop; the averages restart from the new particle set

@@ -60,7 +60,7 @@ class Localizer {
  private:
   Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor);
   void seed_from_search(const ScanSamples& samples, CorrectionReport& report);
-  void recover(const ScanSamples& samples, double share, CorrectionReport& report);
+  void recover(const ScanSamples& samples, double share, bool search_whole_map, CorrectionReport& report);
   // Coverage (SensorModelImpl::coverage_all) of each pose into `out`; returns the tracked estimate's.
   double coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out);
   void inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report);

@@ -73,8 +73,9 @@ struct RecoveryOptions {
   int confirmations = 4;
   // Every this many scans without a search, recovery searches anyway, converged or not (0: never): a filter
   // that locked onto a wrong place from the start (a heading flip in a street that looks the same both
-  // ways) never sees its fit drop, so the fit averages alone would never call for help. The nominees still
-  // have to win the confirming scans.
+  // ways) never sees its fit drop, so the fit averages alone would never call for help. An audit searches
+  // within near_radius of the estimate only (the whole-map search costs seconds); its nominees still have
+  // to win the confirming scans.
   int audit_every = 5;
   // Besides the whole map, recovery searches this far around the tracked estimate on a finer grid: a robot
   // that is lost is far more often lost nearby (a kidnap of tens of metres, a heading flip, a drift along
