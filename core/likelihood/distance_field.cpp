@@ -58,14 +58,14 @@ Result<DistanceField> DistanceField::build(const LineMap& map, const DistanceFie
              to_pixel(s.b, f.origin_, f.inv_resolution_), cv::Scalar(0), 1, cv::LINE_8);
   }
   if (options.hide_interior_walls) {
-    // A wall pixel stays only when open ground lies within interior_wall_reach of it.
+    // A wall pixel stays only when open ground lies within interior_wall_reach of it: the erosion of the
+    // inside mask is where it does not.
     const int reach =
         std::max(1, static_cast<int>(std::lround(options.interior_wall_reach * f.inv_resolution_)));
-    cv::Mat open_ground = (inside == 0);
-    cv::Mat near_open;
-    cv::dilate(open_ground, near_open,
-               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * reach + 1, 2 * reach + 1)));
-    free_space.setTo(255, near_open == 0);
+    cv::Mat enclosed;
+    cv::erode(inside, enclosed,
+              cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * reach + 1, 2 * reach + 1)));
+    free_space.setTo(255, enclosed);
   }
   cv::Mat dist;
   cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);

@@ -198,16 +198,16 @@ void Localizer::recover(const ScanSamples& samples, double share, bool search_wh
         centres.push_back(survivors[i]);
         centre_totals.push_back(totals[i]);
       }
-      if (!centres.empty() && !done) {
+      if (!centres.empty()) {
+        if (done) {
+          inject_around(centres, share, report);
+          return;
+        }
         // Not yet: the survivors go on to the next scan.
-        for (size_t i = 0; i < centres.size(); ++i) challengers_.push_back(centres[i]);
+        for (const Pose2& c : centres) challengers_.push_back(c);
         challenger_score_ = std::move(centre_totals);
         challenger_wins_ = wins;
         report.challengers = challengers_.size();
-        return;
-      }
-      if (!centres.empty()) {
-        inject_around(centres, share, report);
         return;
       }
     }

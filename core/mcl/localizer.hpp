@@ -80,7 +80,7 @@ class Localizer {
   bool last_converged_ = false;
   double w_slow_ = 0, w_fast_ = 0;
   // Places a global search found to fit the last scan clearly better than the tracked particles, moved
-  // along with the odometry since; they become particles only if they win the next scan too.
+  // along with the odometry since; they become particles only if they win the next `confirmations` scans.
   ParticleSet challengers_;
   std::vector<double> challenger_score_;  // per challenger: its fit gain over the track, summed over scans
   int challenger_wins_ = 0;               // scans the current challengers have won since their nomination
