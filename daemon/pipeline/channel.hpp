@@ -47,7 +47,10 @@ class Channel {
     slots_[slot] = std::move(value);
     queue_.push(slot);
     ++next_slot_;
-    const uint64_t depth = queued_.fetch_add(1, std::memory_order_relaxed) + 1;
+    // The depth as the producer sees it, at most N: a count kept beside the queue (incremented here,
+    // decremented after the consumer's pop) read N + 1 when this push landed between a pop and its
+    // decrement.
+    const uint64_t depth = N - queue_.write_available();
     uint64_t high = high_water_.load(std::memory_order_relaxed);
     while (depth > high && !high_water_.compare_exchange_weak(high, depth, std::memory_order_relaxed)) {
     }
@@ -62,7 +65,6 @@ class Channel {
     if (!queue_.pop(slot)) return false;
     out = std::move(slots_[slot]);
     slots_[slot] = T{};  // drop what the moved-from value still holds (a lease goes back to its pool)
-    queued_.fetch_sub(1, std::memory_order_relaxed);
     return true;
   }
 
@@ -92,7 +94,6 @@ class Channel {
   boost::lockfree::spsc_queue<uint32_t, boost::lockfree::capacity<N>> queue_;
   std::array<T, kSlots> slots_{};
   uint64_t next_slot_ = 0;  // producer only
-  std::atomic<uint64_t> queued_{0};
   std::atomic<uint64_t> high_water_{0};
   std::atomic<uint64_t> full_{0};
 };
