@@ -80,6 +80,17 @@ int run(const ReplayArgs& args) {
                             (r.estimate.pose.translation() - gt->translation()).norm(),
                             rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
               err = b;
+              // Where the true place stands among the pending challengers: the first within 2 m / 10 deg.
+              const ParticleSet& ch = step.localizer->challengers();
+              for (size_t i = 0; i < ch.poses.size(); ++i) {
+                const Pose2& c = ch.poses[i];
+                if ((c.translation() - gt->translation()).norm() < 2.0 &&
+                    std::abs(wrap_angle(c.theta - gt->theta)) < deg2rad(10.0)) {
+                  std::snprintf(b, sizeof(b), " truth challenger %zu of %zu", i + 1, ch.poses.size());
+                  err += b;
+                  break;
+                }
+              }
             }
           }
           std::fprintf(

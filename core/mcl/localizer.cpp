@@ -127,7 +127,7 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
   needs_init_ = false;
 }
 
-void Localizer::recover(const ScanSamples& samples, double share, bool search_whole_map,
+void Localizer::recover(const ScanSamples& samples, double share, SearchScope scope,
                         CorrectionReport& report) {
   // A scan that sees mostly clutter fits some far place better than the truth; such places do not stay
   // consistent with the odometry. So a challenger must keep winning: a global search nominates the places
@@ -160,7 +160,7 @@ void Localizer::recover(const ScanSamples& samples, double share, bool search_wh
     }
     score(samples, probe, ll);
     std::vector<Pose2> survivors;
-    std::vector<double> totals;
+    std::vector<double> totals;  // the summed gain, penalties included, from the nomination to this scan
     double best_gain = -1e300;
     for (size_t j = 0; j < n; ++j) {
       const auto first = ll.begin() + static_cast<long>(j * copies);
@@ -182,6 +182,8 @@ void Localizer::recover(const ScanSamples& samples, double share, bool search_wh
       std::vector<double> cov;
       const double cov_track = coverage_beside_track(survivors, cov);
       report.coverage_tracked = cov_track;
+      const std::vector<double> unconfirmed = unconfirmed_wall_penalty(survivors, cov);
+      for (size_t i = 0; i < survivors.size(); ++i) totals[i] -= unconfirmed[i];
       std::vector<double> ranked(totals.size(), -1e300);
       for (size_t i = 0; i < survivors.size(); ++i) {
         report.coverage_challenger = std::max(report.coverage_challenger, cov[i]);
@@ -200,7 +202,7 @@ void Localizer::recover(const ScanSamples& samples, double share, bool search_wh
       }
       if (!centres.empty()) {
         if (done) {
-          inject_around(centres, share, report);
+          inject_around(centres, centre_totals, share, report);
           return;
         }
         // Not yet: the survivors go on to the next scan.
@@ -212,9 +214,10 @@ void Localizer::recover(const ScanSamples& samples, double share, bool search_wh
       }
     }
   }
+  if (scope == SearchScope::kNone) return;
   scans_since_search_ = 0;
   std::vector<Candidate> candidates;
-  if (search_whole_map) {
+  if (scope == SearchScope::kNearAndWholeMap) {
     candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
                                options_.global_search, executor_);
   }
@@ -236,7 +239,25 @@ void Localizer::recover(const ScanSamples& samples, double share, bool search_wh
     challengers_.push_back(probe.poses[i]);
     challenger_score_.push_back(ll[i] - report.fit_best);
   }
+  if (!challengers_.poses.empty() && rec.unconfirmed_wall_cost > 0) {
+    std::vector<double> cov;
+    coverage_beside_track(challengers_.poses, cov);
+    const std::vector<double> unconfirmed = unconfirmed_wall_penalty(challengers_.poses, cov);
+    for (size_t i = 0; i < unconfirmed.size(); ++i) challenger_score_[i] -= unconfirmed[i];
+  }
   report.challengers = challengers_.size();
+}
+
+std::vector<double> Localizer::unconfirmed_wall_penalty(const std::vector<Pose2>& poses,
+                                                        const std::vector<double>& cov) {
+  const double cost = options_.recovery.unconfirmed_wall_cost;
+  std::vector<double> out(poses.size(), 0.0);
+  if (cost <= 0) return out;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const double metres = model_->visible_wall_metres(poses[i].translation());
+    out[i] = cost * (1.0 - std::clamp(cov[i], 0.0, 1.0)) * metres;
+  }
+  return out;
 }
 
 double Localizer::coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out) {
@@ -249,7 +270,8 @@ double Localizer::coverage_beside_track(const std::vector<Pose2>& poses, std::ve
   return track;
 }
 
-void Localizer::inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report) {
+void Localizer::inject_around(const std::vector<Pose2>& centres, const std::vector<double>& totals,
+                              double share, CorrectionReport& report) {
   if (centres.empty()) return;
   const int n = particles_.size();
   const int n_inject = static_cast<int>(std::round(share * n));
@@ -260,11 +282,18 @@ void Localizer::inject_around(const std::vector<Pose2>& centres, double share, C
   const std::vector<int> keep = low_variance_indices(w, n - n_inject, rng_);
   ParticleSet next;
   for (int i : keep) next.push_back(particles_.poses[i]);
+  // Each centre's particles also carry what its challenger earned over the confirming scans, relative to
+  // the best: the confirmation was a small filter over the challengers, and dropping its result would let
+  // this one scan pick among them again (a place lucky at this scan over the one that fitted them all).
   std::vector<Candidate> candidates;
   for (const Pose2& c : centres) candidates.push_back({c, 0.0});
+  const double top = *std::max_element(totals.begin(), totals.end());
   const double penalty = options_.recovery.inject_log_penalty;
-  for (const Pose2& p : spawn_around(candidates, n_inject, 0.5, deg2rad(3.0), rng_))
-    next.push_back(p, -penalty);
+  const std::vector<Pose2> spawned = spawn_around(candidates, n_inject, 0.5, deg2rad(3.0), rng_);
+  for (size_t i = 0; i < spawned.size(); ++i) {  // spawn_around takes the centres in turn
+    const double earned = options_.tempering.evidence * (totals[i % centres.size()] - top);
+    next.push_back(spawned[i], earned - penalty);
+  }
   particles_ = std::move(next);
   report.injected = n_inject;
 }
@@ -402,18 +431,21 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
       w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
       report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
     }
-    const bool wanted = report.inject_share >= rec.min_inject || !challengers_.poses.empty() || audit;
+    const bool pending = !challengers_.poses.empty();
+    const bool wanted = report.inject_share >= rec.min_inject || pending || audit;
     if (wanted) report.visible_wall = model_->visible_wall_metres(estimate().pose.translation());
-    if (wanted && report.visible_wall < rec.min_visible_wall) {
-      challengers_ = ParticleSet{};
-      challenger_score_.clear();
-      challenger_wins_ = 0;
+    // Where the estimate sees little wall, its poor fit says nothing, so no new search starts there. Pending
+    // challengers are still confirmed: they were nominated where the map spoke, and dropping them whenever
+    // the lost track wanders into open ground threw away the true place one scan before its injection.
+    // An audit without a drop searches near the estimate only: the whole-map search costs seconds, and a
+    // filter that locked onto a wrong place at the start is still near the start region.
+    SearchScope scope = SearchScope::kNone;
+    if (report.visible_wall >= rec.min_visible_wall) {
+      scope =
+          report.inject_share >= rec.min_inject ? SearchScope::kNearAndWholeMap : SearchScope::kNearEstimate;
     }
-    if (wanted && report.visible_wall >= rec.min_visible_wall) {
-      // An audit without a drop searches near the estimate only: the whole-map search costs seconds, and
-      // a filter that locked onto a wrong place at the start is still near the start region.
-      recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject),
-              report.inject_share >= rec.min_inject, report);
+    if (wanted && (pending || scope != SearchScope::kNone)) {
+      recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject), scope, report);
       if (report.injected > 0) {
         score(samples, particles_, ll);
         w_fast_ = w_slow_;  // one injection per drop; the averages restart from the new particle set

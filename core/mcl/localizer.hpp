@@ -54,16 +54,25 @@ class Localizer {
 
   Estimate estimate() const;
   const ParticleSet& particles() const { return particles_; }
+  // Places recovery nominated and is confirming, best first (empty when none are pending).
+  const ParticleSet& challengers() const { return challengers_; }
   const LocalizerOptions& options() const { return options_; }
   const DistanceField& field() const;
 
  private:
   Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor);
   void seed_from_search(const ScanSamples& samples, CorrectionReport& report);
-  void recover(const ScanSamples& samples, double share, bool search_whole_map, CorrectionReport& report);
+  // Where recover() may search for new challengers when none are pending or all of them lost.
+  enum class SearchScope { kNone, kNearEstimate, kNearAndWholeMap };
+  void recover(const ScanSamples& samples, double share, SearchScope scope, CorrectionReport& report);
   // Coverage (SensorModelImpl::coverage_all) of each pose into `out`; returns the tracked estimate's.
   double coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out);
-  void inject_around(const std::vector<Pose2>& centres, double share, CorrectionReport& report);
+  // Per pose: the ranking penalty of the visible map wall the scan does not confirm, given its coverage.
+  std::vector<double> unconfirmed_wall_penalty(const std::vector<Pose2>& poses,
+                                               const std::vector<double>& cov);
+  // Replaces `share` of the particles with particles around the centres, each weighted by its total.
+  void inject_around(const std::vector<Pose2>& centres, const std::vector<double>& totals, double share,
+                     CorrectionReport& report);
   void score(const ScanSamples& samples, const ParticleSet& set, std::vector<double>& out);
   int tempered_update(const ScanSamples& samples, std::vector<double>& ll);
   void resample(int count);

@@ -45,6 +45,9 @@ Status validate(const LocalizerOptions& o) {
   if (!(r.inject_log_penalty >= 0)) return Error{"localization.recovery.inject_log_penalty must be >= 0"};
   if (!(r.min_gain >= 0)) return Error{"localization.recovery.min_gain must be >= 0"};
   if (!(r.min_visible_wall >= 0)) return Error{"localization.recovery.min_visible_wall must be >= 0"};
+  if (!(r.unconfirmed_wall_cost >= 0 && r.unconfirmed_wall_cost <= 1)) {
+    return Error{"localization.recovery.unconfirmed_wall_cost must be in [0, 1]"};
+  }
   if (r.audit_every < 0) return Error{"localization.recovery.audit_every must be >= 0 (0: never)"};
   if (!(r.near_radius >= 0)) return Error{"localization.recovery.near_radius must be >= 0"};
   if (Status s = prefixed(validate(r.near_search), "localization.recovery.near_"); !s.ok()) return s;

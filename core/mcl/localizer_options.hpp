@@ -60,6 +60,13 @@ struct RecoveryOptions {
   // estimate sees less than this many metres of wall (open ground, a missing building), a scan of trees
   // fits nothing anywhere nearby and recovery would only trade the track for a random far place.
   double min_visible_wall = 15.0;
+  // Challengers are ranked by their fit gain minus this much per metre of the map wall they should see
+  // that the scan does not confirm ((1 - coverage) * visible metres, in the fit's units: log-likelihood
+  // per sample). A scan that sees little fits a few hundred places about equally well; what tells the
+  // true place from a block that fits any few walls is the negative evidence: there the map has 80-150 m
+  // of wall in view and the scan confirms a tenth of it. Counted in metres, not as a share, so that a place
+  // that sees almost nothing does not score as perfectly confirmed. 0 ranks by the fit alone.
+  double unconfirmed_wall_cost = 0.01;
   int inject_centres = 20;    // injected particles are spread around at most this many confirmed places
   int challengers = 200;      // at most this many nominated places carried to the next scan
   int challenger_jitter = 8;  // jittered copies of each scored at the confirming scan (odometry error)

@@ -152,6 +152,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"min_gain", &o.recovery.min_gain},
         {"min_coverage_gain", &o.recovery.min_coverage_gain},
         {"min_visible_wall", &o.recovery.min_visible_wall},
+        {"unconfirmed_wall_cost", &o.recovery.unconfirmed_wall_cost},
         {"challengers", &o.recovery.challengers},
         {"audit_every", &o.recovery.audit_every},
         {"inject_centres", &o.recovery.inject_centres},

@@ -242,3 +242,67 @@ TEST(LocalizerRecovery, ConfirmationsBelowOneAreRejected) {
 
 }  // namespace
 }  // namespace lineloc
+
+namespace lineloc {
+namespace {
+
+MapPolygon box_building(double x0, double y0, double x1, double y1) {
+  return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 10.0, ""};
+}
+
+// An L-shaped building (no symmetry, so only one pose sees it so) with its corner at (x, y).
+MapPolygon l_building(double x, double y) {
+  return {{{x, y}, {x + 12, y}, {x + 12, y + 8}, {x + 6, y + 8}, {x + 6, y + 16}, {x, y + 16}}, 10.0, ""};
+}
+
+// Where the robot ends after being carried from a street of three buildings to a lone L-shaped building
+// whose scan also holds a row of clutter (trees the classifier took for buildings). 200 m north stands the
+// same L inside a block: there a wall of the block lies exactly where the clutter is, so by the fit alone
+// the block is the better place, though the map has some 60 m of wall there that the scan never saw.
+Pose2 end_after_kidnap_to_a_lone_building(double unconfirmed_wall_cost) {
+  LineMap map;
+  for (const MapPolygon& p :
+       {box_building(10, 440, 25, 450), box_building(35, 405, 45, 420), box_building(40, 435, 55, 441)})
+    map.polygons.push_back(p);
+  map.polygons.push_back(l_building(100, -4));
+  map.polygons.push_back(l_building(100, 196));
+  for (const MapPolygon& p :
+       {box_building(60, 180, 78, 228), box_building(82, 222, 96, 236), box_building(82, 172, 96, 186)})
+    map.polygons.push_back(p);
+  LocalizerOptions o = small_options();
+  o.recovery.unconfirmed_wall_cost = unconfirmed_wall_cost;
+  auto loc = Localizer::create(map, o, 3, serial_executor());
+  if (!loc.ok()) return Pose2{};
+  const Pose2 street{30, 430, 0};
+  (*loc)->reset(InitialPose{30, 430, 0.5, 0.0, 0.05});
+  for (int k = 0; k < 4; ++k) (*loc)->correct(testing::ideal_scan(map, street));
+  const Pose2 lone{95, 4, 0};
+  OmniScan scan = testing::ideal_scan(map, lone);
+  for (double y = -6; y <= 6; y += 0.5) {
+    for (float z : {1.5f, 4.0f}) scan.points.push_back({-17.0f, static_cast<float>(y), z, 1.0f});
+  }
+  CorrectionReport r;
+  for (int k = 0; k < 10; ++k) r = (*loc)->correct(scan);
+  return r.estimate.pose;
+}
+
+TEST(LocalizerRecovery, ChallengersThatLeaveMuchOfTheirVisibleWallUnseenRankLower) {
+  const Vec2 lone(95, 4), block(95, 204);
+  const Pose2 by_fit = end_after_kidnap_to_a_lone_building(0.0);
+  EXPECT_LT((by_fit.translation() - block).norm(), 1.0) << by_fit.x << " " << by_fit.y;
+  const Pose2 with_cost =
+      end_after_kidnap_to_a_lone_building(LocalizerOptions{}.recovery.unconfirmed_wall_cost);
+  EXPECT_LT((with_cost.translation() - lone).norm(), 1.0) << with_cost.x << " " << with_cost.y;
+}
+
+TEST(LocalizerRecovery, UnconfirmedWallCostIsReadAndValidated) {
+  auto bad = localizer_options_from_yaml(YAML::Load("recovery: {unconfirmed_wall_cost: -0.1}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("unconfirmed_wall_cost"), std::string::npos) << bad.error().message;
+  auto good = localizer_options_from_yaml(YAML::Load("recovery: {unconfirmed_wall_cost: 0.02}\n"), "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_EQ(good->recovery.unconfirmed_wall_cost, 0.02);
+}
+
+}  // namespace
+}  // namespace lineloc
