@@ -34,6 +34,12 @@ Status validate(const FieldLikelihoodOptions& o) {
   if (!(o.free_cell > 0)) return Error{"likelihood.free_cell must be positive"};
   if (!(o.free_clearance >= 0)) return Error{"likelihood.free_clearance must be >= 0"};
   if (!(o.free_ratio >= 0)) return Error{"likelihood.free_ratio must be >= 0"};
+  if (!(o.unseen_wall_cost >= 0 && o.unseen_wall_cost <= 1))
+    return Error{"likelihood.unseen_wall_cost must be in [0, 1]"};
+  if (!(o.unseen_wall_spacing >= 0.05 && o.unseen_wall_spacing <= 5))
+    return Error{"likelihood.unseen_wall_spacing must be in [0.05, 5] metres"};
+  if (!(o.unseen_wall_seen_radius > 0 && o.unseen_wall_seen_radius <= 10))
+    return Error{"likelihood.unseen_wall_seen_radius must be in (0, 10] metres"};
   return ok_status();
 }
 

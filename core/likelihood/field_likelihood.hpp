@@ -44,6 +44,17 @@ struct FieldLikelihoodOptions {
   double free_cell = 1.0;       // metres
   double free_clearance = 1.5;  // metres short of the sample, at least
   double free_ratio = 0.5;      // at most this many free cells per sample (the cost of a pose grows by it)
+  // Negative evidence of the other kind: map wall that the pose says should be in view but that the scan
+  // does not show. Each metre of the wall visible from the pose (hidden-line removal, within the paper
+  // model's range, checked every unseen_wall_spacing) with no scan sample within unseen_wall_seen_radius
+  // costs this much per sample (SeenMask). The points alone cannot tell where along a lone wall the robot
+  // stands: sliding the pose along it keeps every point on the wall, and only the wall the slid pose would
+  // see beyond the points' end says it is wrong. Walls hidden by trees are charged too, at every pose
+  // alike nearby, so it is kept small. Applied by the localizer's sensor model (it needs the visibility
+  // cache), not by score(). 0 (the default) turns it off; see BENCHMARKS.md, session 13.
+  double unseen_wall_cost = 0.0;
+  double unseen_wall_spacing = 0.25;      // metres between the visible-wall samples it checks
+  double unseen_wall_seen_radius = 0.75;  // metres: a wall sample this close to a scan sample is confirmed
 };
 
 Status validate(const FieldLikelihoodOptions& options);

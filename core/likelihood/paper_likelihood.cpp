@@ -83,4 +83,17 @@ void PaperLikelihood::score_all(std::span<const Pose2> poses, std::span<double> 
   });
 }
 
+void PaperLikelihood::coverage_all(std::span<const Pose2> poses, std::span<double> coverage,
+                                   std::span<double> metres, const Executor& executor) {
+  if (samples_.size() > options_.max_cells) samples_.clear();
+  per_pose_.resize(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) per_pose_[i] = &samples_at(poses[i].translation());
+  executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      coverage[i] = mean_along(*per_pose_[i], poses[i]);
+      metres[i] = static_cast<double>(per_pose_[i]->x.size()) * options_.sample_spacing;
+    }
+  });
+}
+
 }  // namespace lineloc

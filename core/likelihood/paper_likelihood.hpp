@@ -50,6 +50,16 @@ class PaperLikelihood {
   void score_all(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
   // The visible sample points for a position (computes and caches them).
   const VisibleSamples& samples_at(const Vec2& p);
+  // For every pose: mean_along its visible samples (the share of its visible wall the grid confirms, when
+  // the grid reads ~1 on a wall) and the metres of wall visible from it. Gathered serially like score_all.
+  void coverage_all(std::span<const Pose2> poses, std::span<double> coverage, std::span<double> metres,
+                    const Executor& executor);
+  double sample_spacing() const { return options_.sample_spacing; }
+  // Clears the pre-sampled cells once there are more than max_cells (call between batches, never while
+  // holding samples_at references).
+  void trim_cache() {
+    if (samples_.size() > options_.max_cells) samples_.clear();
+  }
 
  private:
   PaperLikelihood(SegmentIndex index, const PaperLikelihoodOptions& options);

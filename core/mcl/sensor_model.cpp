@@ -1,5 +1,7 @@
 #include "core/mcl/sensor_model.hpp"
 
+#include <algorithm>
+
 namespace lineloc {
 
 Result<std::unique_ptr<SensorModelImpl>> SensorModelImpl::create(const LineMap& map,
@@ -12,6 +14,7 @@ Result<std::unique_ptr<SensorModelImpl>> SensorModelImpl::create(const LineMap& 
   m->likelihood_ = std::make_unique<FieldLikelihood>(*m->field_, options.likelihood);
   m->walls_ = map.walls();
   m->paper_options_ = options.paper;
+  m->field_options_ = options.likelihood;
   if (m->model_ == SensorModel::kPaper) {
     auto paper = PaperLikelihood::create(map.walls(), options.paper);
     if (!paper.ok()) return paper.error();
@@ -29,6 +32,10 @@ void SensorModelImpl::prepare(const OmniScan& scan, const ScanSamples& samples) 
   if (paper_) paper_->set_grid(LocalGrid::build(scan, grid_options_));
   scan_ = &scan;
   coverage_grid_ready_ = false;
+  if (field_options_.unseen_wall_cost > 0) {
+    seen_ = SeenMask(samples, paper_options_.max_range + 1.0, field_options_.unseen_wall_spacing,
+                     field_options_.unseen_wall_seen_radius);
+  }
 }
 
 bool SensorModelImpl::ensure_coverage_model() {
@@ -41,23 +48,54 @@ bool SensorModelImpl::ensure_coverage_model() {
 
 double SensorModelImpl::visible_wall_metres(const Vec2& p) {
   if (!ensure_coverage_model()) return 0.0;
-  return static_cast<double>(coverage_->samples_at(p).x.size()) * paper_options_.sample_spacing;
+  return static_cast<double>(coverage_->samples_at(p).x.size()) * coverage_->sample_spacing();
 }
 
-void SensorModelImpl::coverage_all(std::span<const Pose2> poses, std::span<double> out,
-                                   const Executor& executor) {
-  if (!ensure_coverage_model()) {
-    std::fill(out.begin(), out.end(), 0.0);
-    return;
-  }
+bool SensorModelImpl::ensure_coverage_grid() {
+  if (!ensure_coverage_model()) return false;
   if (!coverage_grid_ready_ && scan_) {
     coverage_->set_grid(paper_ ? paper_->grid() : LocalGrid::build(*scan_, grid_options_));
     coverage_grid_ready_ = true;
   }
-  (void)executor;
-  for (size_t i = 0; i < poses.size(); ++i) {
-    out[i] = coverage_->mean_along(coverage_->samples_at(poses[i].translation()), poses[i]);
+  return coverage_grid_ready_;
+}
+
+void SensorModelImpl::charge_unseen_wall(std::span<const Pose2> poses, std::span<double> out,
+                                         const Executor& executor) {
+  const double cost = field_options_.unseen_wall_cost;
+  if (!(cost > 0)) return;
+  if (!unseen_) {
+    // Its own visible sets, sampled more coarsely than the paper model's: it asks how much of the visible
+    // wall the scan confirms, not where exactly it lies, and it runs for every particle.
+    PaperLikelihoodOptions o = paper_options_;
+    o.sample_spacing = field_options_.unseen_wall_spacing;
+    auto model = PaperLikelihood::create(walls_, o);
+    if (!model.ok()) return;  // options were validated at create()
+    unseen_ = std::move(model.value());
   }
+  // Visible sets come from the (not thread-safe) cache serially; the lookups then run in parallel.
+  unseen_->trim_cache();
+  visible_scratch_.resize(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i)
+    visible_scratch_[i] = &unseen_->samples_at(poses[i].translation());
+  const double spacing = unseen_->sample_spacing();
+  executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const VisibleSamples& v = *visible_scratch_[i];
+      const double metres = static_cast<double>(v.x.size()) * spacing;
+      out[i] -= cost * (1.0 - seen_.share_seen(v.x, v.y, poses[i])) * metres;
+    }
+  });
+}
+
+void SensorModelImpl::coverage_all(std::span<const Pose2> poses, std::span<double> out,
+                                   const Executor& executor) {
+  if (!ensure_coverage_grid()) {
+    std::fill(out.begin(), out.end(), 0.0);
+    return;
+  }
+  metres_scratch_.resize(poses.size());
+  coverage_->coverage_all(poses, out, metres_scratch_, executor);
 }
 
 void SensorModelImpl::score_all(std::span<const Pose2> poses, std::span<double> out,
@@ -67,6 +105,7 @@ void SensorModelImpl::score_all(std::span<const Pose2> poses, std::span<double> 
     return;
   }
   likelihood_->score_all(prepared_, poses, out, executor);
+  charge_unseen_wall(poses, out, executor);
 }
 
 }  // namespace lineloc

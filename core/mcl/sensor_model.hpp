@@ -9,6 +9,7 @@
 #include "core/common/executor.hpp"
 #include "core/likelihood/field_likelihood.hpp"
 #include "core/likelihood/paper_likelihood.hpp"
+#include "core/likelihood/seen_mask.hpp"
 #include "core/map/line_map.hpp"
 #include "core/mcl/localizer_options.hpp"
 #include "core/scan/omni_scan.hpp"
@@ -38,12 +39,20 @@ class SensorModelImpl {
  private:
   SensorModelImpl() = default;
   bool ensure_coverage_model();
+  bool ensure_coverage_grid();
+  // likelihood.unseen_wall_cost: the visible map wall each pose leaves unconfirmed, charged to its score.
+  void charge_unseen_wall(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
   SensorModel model_ = SensorModel::kLikelihoodField;
   std::unique_ptr<DistanceField> field_;
   std::unique_ptr<FieldLikelihood> likelihood_;
   std::unique_ptr<PaperLikelihood> paper_;  // only with SensorModel::kPaper
   LocalGridOptions grid_options_;
   PaperLikelihoodOptions paper_options_;
+  FieldLikelihoodOptions field_options_;
+  std::vector<double> metres_scratch_;
+  SeenMask seen_;                            // where the current scan has samples (unseen_wall_cost)
+  std::unique_ptr<PaperLikelihood> unseen_;  // the visible sets the unseen-wall charge checks
+  std::vector<const VisibleSamples*> visible_scratch_;
   PreparedScan prepared_;
   std::vector<Segment> walls_;                 // for the coverage model, built on first use
   std::unique_ptr<PaperLikelihood> coverage_;  // the paper model used as a coverage check
