@@ -1,7 +1,8 @@
 // Sensor-model and filter cost on the campus map with a simulated scan (seed 1, scan 0):
 //  - BM_FieldLikelihood / BM_PaperLikelihood: one pose scored, reported per particle-sample
 //    (target <= 3 ns per sample on one core);
-//  - BM_Correction5000: one full correction of 5000 particles (target <= 20 ms on 2 cores).
+//  - BM_Correction5000/0: one full correction of 5000 particles (target <= 20 ms on 2 cores); /10: the
+//    same with likelihood.unseen_wall_cost 0.01.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
@@ -91,10 +92,13 @@ void BM_PaperLikelihood(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperLikelihood);
 
+// Argument: likelihood.unseen_wall_cost in thousandths (0 = the default, off; 10 = 0.01), so the charge's
+// cost is measured beside the plain correction in one run.
 void BM_Correction5000(benchmark::State& state) {
   const Fixture& f = fixture();
   if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
   LocalizerOptions o;
+  o.likelihood.unseen_wall_cost = 1e-3 * static_cast<double>(state.range(0));
   o.initial_particles = 5000;
   o.kld.min_particles = 5000;
   o.kld.max_particles = 5000;
@@ -110,7 +114,7 @@ void BM_Correction5000(benchmark::State& state) {
   state.counters["particles"] = (*loc)->particles().size();
   state.counters["threads"] = cv::getNumThreads();
 }
-BENCHMARK(BM_Correction5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Correction5000)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lineloc
