@@ -47,7 +47,7 @@ sim:
   seed: 1
   scans: 30
   spacing: 5.0
-  stand_time: 20.0
+  stand_time: 40.0                 # seconds at each stop: a sweep of six rendered views must fit, on a busy machine too
   trees: true
   map_errors: true
   start_sigma: 5.0

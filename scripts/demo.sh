@@ -34,8 +34,8 @@ rm -rf "$out/state" && mkdir -p "$out/state"
 # The shipped sim profile with this route: one stop more than scans (the first stand may pass while the head
 # homes), ending the run after the scans. Relative paths in it resolve to the shipped data. The simulated
 # robot keeps its schedule whatever the daemon does, so each stand must outlast a sweep: six rendered views
-# take 10-15 s on two idle cores and over 30 s beside a parallel build; a sweep the robot drives away from
-# is abandoned.
+# take 10-15 s on two idle cores and 20-35 s beside a parallel build; a sweep the robot drives away from is
+# abandoned (the shipped profile stands 40 s too).
 sed -e "s/^  scans: .*/  scans: $((scans + 1))/" -e "s/^  seed: .*/  seed: $seed/" \
     -e "s/^  stand_time: .*/  stand_time: $stand/" \
     -e "s/^sim:/sim:\n  stop_after_scans: $scans/" "$root/config/sim.yaml" > "$out/sim.yaml"

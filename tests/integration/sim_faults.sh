@@ -9,9 +9,10 @@ linelocd="$1" lineloc="$2" src="$3"
 command -v python3 >/dev/null || { echo "sim_faults: python3 is needed"; exit 77; }
 . "$src/tests/integration/lib/harness.sh"
 harness_begin sim_faults
-# Stops at about 0, 25, 50, 75, 100, 125 s after the devices start (20 s stands, 5 m legs): the hang-up lands
-# in the second sweep, the drops in the fourth, the silence at the fifth stop, once the pose has converged.
-sed -e "s/^  scans: .*/  scans: 7/" \
+# Stops at about 0, 25, 50, 75, 100, 125 s after the devices start (20 s stands, set here whatever the shipped
+# profile says, and 5 m legs): the hang-up lands in the second sweep, the drops in the fourth, the silence at
+# the fifth stop, once the pose has converged.
+sed -e "s/^  scans: .*/  scans: 7/" -e "s/^  stand_time: .*/  stand_time: 20.0/" \
     -e "s/^sim:/sim:\n  stop_after_scans: 5\n  faults: [{at: 31, pantilt_hangup: 3}, {at: 80, camera_drop: 2}, {at: 110, can_silence: 2}]/" \
     "$src/config/sim.yaml" > "$work/sim.yaml"
 mkdir -p "$work/state"
