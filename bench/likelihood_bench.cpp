@@ -99,6 +99,9 @@ void BM_Correction5000(benchmark::State& state) {
   if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
   LocalizerOptions o;
   o.likelihood.unseen_wall_cost = 1e-3 * static_cast<double>(state.range(0));
+  // The correction itself: without this, every fifth iteration ran recovery's audit (a 100 m search,
+  // seconds), which since session 11 made the mean a measure of the audit, not of the correction.
+  o.recovery.audit_every = 0;
   o.initial_particles = 5000;
   o.kld.min_particles = 5000;
   o.kld.max_particles = 5000;

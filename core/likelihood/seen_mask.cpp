@@ -30,15 +30,17 @@ double SeenMask::share_seen(const std::vector<float>& xs, const std::vector<floa
                             const Pose2& pose) const {
   const size_t n = xs.size();
   if (n == 0 || size_ == 0) return 0.0;
-  // Robot frame r = R^T (q - t), in cell units.
+  // Robot frame r = R^T (q - t), in cell units, rounded to the nearest cell (+ 0.5, then truncation: the
+  // range test before it keeps the value non-negative, and lround's call cost dominated the loop).
   const float c = static_cast<float>(std::cos(pose.theta)), sn = static_cast<float>(std::sin(pose.theta));
   const float tx = static_cast<float>(pose.x), ty = static_cast<float>(pose.y);
+  const float off = centre_ + 0.5f, limit = static_cast<float>(size_);
   int seen = 0;
   for (size_t i = 0; i < n; ++i) {
     const float dx = xs[i] - tx, dy = ys[i] - ty;
-    const int gx = static_cast<int>(std::lround((c * dx + sn * dy) * inv_cell_ + centre_));
-    const int gy = static_cast<int>(std::lround((-sn * dx + c * dy) * inv_cell_ + centre_));
-    if (gx < 0 || gy < 0 || gx >= size_ || gy >= size_) continue;
+    const float gx = (c * dx + sn * dy) * inv_cell_ + off;
+    const float gy = (-sn * dx + c * dy) * inv_cell_ + off;
+    if (!(gx >= 0 && gy >= 0 && gx < limit && gy < limit)) continue;
     seen += bits_[static_cast<size_t>(gy) * static_cast<size_t>(size_) + static_cast<size_t>(gx)];
   }
   return static_cast<double>(seen) / static_cast<double>(n);
