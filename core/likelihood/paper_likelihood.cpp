@@ -72,11 +72,16 @@ float PaperLikelihood::mean_along(const VisibleSamples& s, const Pose2& pose) co
   return acc / static_cast<float>(n);
 }
 
-void PaperLikelihood::score_all(std::span<const Pose2> poses, std::span<double> out,
-                                const Executor& executor) {
+const std::vector<const VisibleSamples*>& PaperLikelihood::visible_sets(std::span<const Pose2> poses) {
   if (samples_.size() > options_.max_cells) samples_.clear();
   per_pose_.resize(poses.size());
   for (size_t i = 0; i < poses.size(); ++i) per_pose_[i] = &samples_at(poses[i].translation());
+  return per_pose_;
+}
+
+void PaperLikelihood::score_all(std::span<const Pose2> poses, std::span<double> out,
+                                const Executor& executor) {
+  visible_sets(poses);
   executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i)
       out[i] = std::log(options_.epsilon + mean_along(*per_pose_[i], poses[i]));
@@ -84,15 +89,10 @@ void PaperLikelihood::score_all(std::span<const Pose2> poses, std::span<double> 
 }
 
 void PaperLikelihood::coverage_all(std::span<const Pose2> poses, std::span<double> coverage,
-                                   std::span<double> metres, const Executor& executor) {
-  if (samples_.size() > options_.max_cells) samples_.clear();
-  per_pose_.resize(poses.size());
-  for (size_t i = 0; i < poses.size(); ++i) per_pose_[i] = &samples_at(poses[i].translation());
+                                   const Executor& executor) {
+  visible_sets(poses);
   executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      coverage[i] = mean_along(*per_pose_[i], poses[i]);
-      metres[i] = static_cast<double>(per_pose_[i]->x.size()) * options_.sample_spacing;
-    }
+    for (int i = begin; i < end; ++i) coverage[i] = mean_along(*per_pose_[i], poses[i]);
   });
 }
 

@@ -51,15 +51,12 @@ class PaperLikelihood {
   // The visible sample points for a position (computes and caches them).
   const VisibleSamples& samples_at(const Vec2& p);
   // For every pose: mean_along its visible samples (the share of its visible wall the grid confirms, when
-  // the grid reads ~1 on a wall) and the metres of wall visible from it. Gathered serially like score_all.
-  void coverage_all(std::span<const Pose2> poses, std::span<double> coverage, std::span<double> metres,
-                    const Executor& executor);
+  // the grid reads ~1 on a wall). Gathered serially like score_all.
+  void coverage_all(std::span<const Pose2> poses, std::span<double> coverage, const Executor& executor);
+  // The visible samples of every pose, gathered serially (the caches are not thread-safe); valid until the
+  // next call of this, score_all or coverage_all.
+  const std::vector<const VisibleSamples*>& visible_sets(std::span<const Pose2> poses);
   double sample_spacing() const { return options_.sample_spacing; }
-  // Clears the pre-sampled cells once there are more than max_cells (call between batches, never while
-  // holding samples_at references).
-  void trim_cache() {
-    if (samples_.size() > options_.max_cells) samples_.clear();
-  }
 
  private:
   PaperLikelihood(SegmentIndex index, const PaperLikelihoodOptions& options);

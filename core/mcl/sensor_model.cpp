@@ -73,15 +73,11 @@ void SensorModelImpl::charge_unseen_wall(std::span<const Pose2> poses, std::span
     if (!model.ok()) return;  // options were validated at create()
     unseen_ = std::move(model.value());
   }
-  // Visible sets come from the (not thread-safe) cache serially; the lookups then run in parallel.
-  unseen_->trim_cache();
-  visible_scratch_.resize(poses.size());
-  for (size_t i = 0; i < poses.size(); ++i)
-    visible_scratch_[i] = &unseen_->samples_at(poses[i].translation());
+  const std::vector<const VisibleSamples*>& visible = unseen_->visible_sets(poses);
   const double spacing = unseen_->sample_spacing();
   executor.parallel_for(static_cast<int>(poses.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      const VisibleSamples& v = *visible_scratch_[i];
+      const VisibleSamples& v = *visible[i];
       const double metres = static_cast<double>(v.x.size()) * spacing;
       out[i] -= cost * (1.0 - seen_.share_seen(v.x, v.y, poses[i])) * metres;
     }
@@ -94,8 +90,7 @@ void SensorModelImpl::coverage_all(std::span<const Pose2> poses, std::span<doubl
     std::fill(out.begin(), out.end(), 0.0);
     return;
   }
-  metres_scratch_.resize(poses.size());
-  coverage_->coverage_all(poses, out, metres_scratch_, executor);
+  coverage_->coverage_all(poses, out, executor);
 }
 
 void SensorModelImpl::score_all(std::span<const Pose2> poses, std::span<double> out,

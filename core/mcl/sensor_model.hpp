@@ -49,10 +49,8 @@ class SensorModelImpl {
   LocalGridOptions grid_options_;
   PaperLikelihoodOptions paper_options_;
   FieldLikelihoodOptions field_options_;
-  std::vector<double> metres_scratch_;
   SeenMask seen_;                            // where the current scan has samples (unseen_wall_cost)
   std::unique_ptr<PaperLikelihood> unseen_;  // the visible sets the unseen-wall charge checks
-  std::vector<const VisibleSamples*> visible_scratch_;
   PreparedScan prepared_;
   std::vector<Segment> walls_;                 // for the coverage model, built on first use
   std::unique_ptr<PaperLikelihood> coverage_;  // the paper model used as a coverage check
