@@ -16,19 +16,14 @@
 #include "core/calib/image_pairing.hpp"
 #include "core/calib/stereo_calibration.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/progress_bar.hpp"
 
 namespace lineloc::tools {
 namespace {
 
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc calibrate: " << message << "\n";
-  return code;
-}
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -192,7 +187,7 @@ Status write_pictures(const fs::path& dir, const std::vector<calib::ImagePair>& 
 int run_calibrate(const CalibrateArgs& args) {
   const auto started = Clock::now();
   Result<calib::CalibrationOptions> options = options_from(args);
-  if (!options) return fail(kBadInput, options.error().message);
+  if (!options) return fail("lineloc calibrate", kBadInput, options.error().message);
   const calib::CalibrationOptions& o = *options;
   if (o.board_size.width % 2 == o.board_size.height % 2) {
     std::cerr
@@ -200,19 +195,21 @@ int run_calibrate(const CalibrateArgs& args) {
         << " board looks the same turned by 180 degrees; left and right may disagree on its corner order\n";
   }
   const std::optional<StereoPair> pair = parse_stereo_pair(args.pair);
-  if (!pair) return fail(kBadInput, "--pair '" + args.pair + "': expected wide or narrow");
+  if (!pair)
+    return fail("lineloc calibrate", kBadInput, "--pair '" + args.pair + "': expected wide or narrow");
   Result<std::vector<fs::path>> left = expand("--left", args.left_glob);
-  if (!left) return fail(kBadInput, left.error().message);
+  if (!left) return fail("lineloc calibrate", kBadInput, left.error().message);
   Result<std::vector<fs::path>> right = expand("--right", args.right_glob);
-  if (!right) return fail(kBadInput, right.error().message);
+  if (!right) return fail("lineloc calibrate", kBadInput, right.error().message);
   Result<calib::ImagePairing> pairing = calib::pair_images(*left, *right);
   if (!pairing)
-    return fail(kBadInput, "--left '" + args.left_glob + "', --right '" + args.right_glob +
-                               "': " + pairing.error().message);
+    return fail(
+        "lineloc calibrate", kBadInput,
+        "--left '" + args.left_glob + "', --right '" + args.right_glob + "': " + pairing.error().message);
   std::cout << "pairs: " << pairing->pairs.size() << ", matched " << to_string(pairing->method) << "\n";
 
   Result<Detected> detected = detect_all(pairing->pairs, o);
-  if (!detected) return fail(kBadInput, detected.error().message);
+  if (!detected) return fail("lineloc calibrate", kBadInput, detected.error().message);
   std::vector<calib::CalibrationView> views;
   for (const calib::PairDetection& d : detected->detections)
     if (d.view) views.push_back(*d.view);
@@ -228,7 +225,7 @@ int run_calibrate(const CalibrateArgs& args) {
       if (!d.view) why += "\n  " + d.name + ": " + d.rejection;
     if (!args.show_corners.empty())
       (void)write_pictures(args.show_corners, pairing->pairs, detected->detections, nullptr, o);
-    return fail(kBadInput, why);
+    return fail("lineloc calibrate", kBadInput, why);
   }
   c->camera.pair = *pair;
   std::cout << "calibrated in " << fixed(seconds_since(calib_started), 2) << " s, " << c->rounds
@@ -237,11 +234,11 @@ int run_calibrate(const CalibrateArgs& args) {
   print_report(*c, detected->detections, o);
   if (!args.show_corners.empty()) {
     if (Status s = write_pictures(args.show_corners, pairing->pairs, detected->detections, &*c, o); !s)
-      return fail(kRuntimeFailure, s.error().message);
+      return fail("lineloc calibrate", kRuntimeFailure, s.error().message);
     std::cout << "corner pictures: " << args.show_corners << "\n";
   }
   if (Status s = write_camera_description(args.out, c->camera); !s)
-    return fail(kRuntimeFailure, s.error().message);
+    return fail("lineloc calibrate", kRuntimeFailure, s.error().message);
   std::cout << "wrote " << args.out << " (" << fixed(seconds_since(started), 2) << " s in all)\n";
   return kOk;
 }

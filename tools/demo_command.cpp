@@ -11,6 +11,7 @@
 #include "sim/session/simulated_session.hpp"
 #include "tools/commands.hpp"
 #include "tools/default_paths.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/localizer_setup.hpp"
 #include "tools/plot/trajectory_plot.hpp"
 #include "tools/progress_bar.hpp"
@@ -30,27 +31,22 @@ struct DemoArgs {
   LocalizerFlags flags;
 };
 
-int fail(const std::string& message, int code) {
-  std::cerr << "lineloc: " << message << "\n";
-  return code;
-}
-
 int run(const DemoArgs& args) {
   const std::filesystem::path map_path =
       args.map.empty() ? default_map_path() : std::filesystem::path(args.map);
   auto world_map = load_map(map_path);
-  if (!world_map.ok()) return fail(world_map.error().message, 2);
+  if (!world_map.ok()) return fail("lineloc", kBadInput, world_map.error().message);
   sim::SimOptions so;
   so.seed = args.sim_seed;
   so.drive.scans = args.scans;
   so.global = args.global;
-  if (Status s = sim::check_sim_options(so); !s.ok()) return fail(s.error().message, 2);
+  if (Status s = sim::check_sim_options(so); !s.ok()) return fail("lineloc", kBadInput, s.error().message);
   std::printf("map: %s (%zu buildings)\n", map_path.c_str(), world_map->polygons.size());
   std::printf("simulating %d scans (seed %llu)...\n", args.scans,
               static_cast<unsigned long long>(args.sim_seed));
   std::fflush(stdout);
   auto planned = sim::plan_session(*world_map, so);
-  if (!planned.ok()) return fail(planned.error().message, 1);
+  if (!planned.ok()) return fail("lineloc", kRuntimeFailure, planned.error().message);
   const std::filesystem::path out(args.out);
   const std::filesystem::path session_dir = out / "session";
   std::filesystem::create_directories(out);
@@ -59,16 +55,16 @@ int run(const DemoArgs& args) {
       *planned, session_dir, /*force=*/true,
       [&](size_t done, size_t total) { sim_bar.update(static_cast<int>(done), static_cast<int>(total)); });
   sim_bar.finish();
-  if (!written.ok()) return fail(written.error().message, 1);
+  if (!written.ok()) return fail("lineloc", kRuntimeFailure, written.error().message);
 
   auto session = load_session(session_dir);
-  if (!session.ok()) return fail(session.error().message, 1);
+  if (!session.ok()) return fail("lineloc", kRuntimeFailure, session.error().message);
   auto map = load_map(session->map_path);
-  if (!map.ok()) return fail(map.error().message, 1);
+  if (!map.ok()) return fail("lineloc", kRuntimeFailure, map.error().message);
   auto options = localizer_options(args.flags);
-  if (!options.ok()) return fail(options.error().message, 2);
+  if (!options.ok()) return fail("lineloc", kBadInput, options.error().message);
   auto loc = Localizer::create(*map, *options, args.flags.seed, tools_executor());
-  if (!loc.ok()) return fail(loc.error().message, 1);
+  if (!loc.ok()) return fail("lineloc", kRuntimeFailure, loc.error().message);
   std::printf("localizing (%s start)...\n",
               session->initial_pose ? "rough (sigma 5 m, heading unknown)" : "global");
   std::fflush(stdout);
@@ -79,11 +75,11 @@ int run(const DemoArgs& args) {
   });
   bar.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!result.ok()) return fail(result.error().message, 1);
+  if (!result.ok()) return fail("lineloc", kRuntimeFailure, result.error().message);
   if (Status s = write_tum(out / "estimate.tum", result->estimates); !s.ok())
-    return fail(s.error().message, 1);
+    return fail("lineloc", kRuntimeFailure, s.error().message);
   auto ev = evaluate_trajectory(*session->groundtruth, result->estimates);
-  if (!ev.ok()) return fail(ev.error().message, 1);
+  if (!ev.ok()) return fail("lineloc", kRuntimeFailure, ev.error().message);
 
   std::printf("\n%zu scans localized in %.1f s (%.0f ms per scan)\n", session->scans.size(), seconds,
               1000.0 * seconds / std::max<size_t>(1, session->scans.size()));
@@ -99,12 +95,12 @@ int run(const DemoArgs& args) {
   if (Status s =
           render_run_figure(out / "run.png", *map, *session->groundtruth, *ev, (*loc)->particles(), title);
       !s.ok()) {
-    return fail(s.error().message, 1);
+    return fail("lineloc", kRuntimeFailure, s.error().message);
   }
   if (Status s =
           write_trajectory_plot(out / "trajectory.png", *session->groundtruth, *ev, TrajectoryEvalOptions{});
       !s.ok()) {
-    return fail(s.error().message, 1);
+    return fail("lineloc", kRuntimeFailure, s.error().message);
   }
   std::printf("wrote %s/session (the simulated session), estimate.tum, run.png and trajectory.png\n",
               out.c_str());

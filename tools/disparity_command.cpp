@@ -14,23 +14,16 @@
 #include "core/stereo/stereo_options_yaml.hpp"
 #include "core/stereo/stereo_rectifier.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/stereo_image_io.hpp"
 
 namespace lineloc::tools {
 namespace {
 
-constexpr int kBadInput = 2;
-constexpr int kRuntimeFailure = 1;
-
 struct DisparityArgs {
   std::string left, right, out, calib, options, png;
   bool filled = false;
 };
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc disparity: " << message << "\n";
-  return code;
-}
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -40,55 +33,57 @@ int run_disparity(const DisparityArgs& args) {
   StereoOptions options;
   if (!args.options.empty()) {
     auto loaded = load_stereo_options(args.options);
-    if (!loaded) return fail(kBadInput, loaded.error().message);
+    if (!loaded) return fail("lineloc disparity", kBadInput, loaded.error().message);
     options = *loaded;
   }
   auto left = read_image(args.left);
-  if (!left) return fail(kBadInput, left.error().message);
+  if (!left) return fail("lineloc disparity", kBadInput, left.error().message);
   auto right = read_image(args.right);
-  if (!right) return fail(kBadInput, right.error().message);
+  if (!right) return fail("lineloc disparity", kBadInput, right.error().message);
   if (Status s = check_pair(args.left, *left, args.right, *right); !s)
-    return fail(kBadInput, s.error().message);
+    return fail("lineloc disparity", kBadInput, s.error().message);
 
   cv::Mat rect_left = *left, rect_right = *right;
   double rectify_ms = 0;
   if (!args.calib.empty()) {
     auto camera = read_camera_description(args.calib);
-    if (!camera) return fail(kBadInput, camera.error().message);
+    if (!camera) return fail("lineloc disparity", kBadInput, camera.error().message);
     // The images are either the calibrated size or half of it (the pipeline's views).
     const cv::Size full = camera->image_size;
     double scale = 0;
     if (left->size() == full) scale = 1.0;
     if (left->cols * 2 == full.width && left->rows * 2 == full.height) scale = 0.5;
     if (scale == 0) {
-      return fail(kBadInput, args.left + " is " + std::to_string(left->cols) + "x" +
-                                 std::to_string(left->rows) + " but " + args.calib + " is calibrated for " +
-                                 std::to_string(full.width) + "x" + std::to_string(full.height) +
-                                 " (the images must be that size or half of it)");
+      return fail("lineloc disparity", kBadInput,
+                  args.left + " is " + std::to_string(left->cols) + "x" + std::to_string(left->rows) +
+                      " but " + args.calib + " is calibrated for " + std::to_string(full.width) + "x" +
+                      std::to_string(full.height) + " (the images must be that size or half of it)");
     }
     auto rectifier = StereoRectifier::create(*camera, scale);
-    if (!rectifier) return fail(kBadInput, args.calib + ": " + rectifier.error().message);
+    if (!rectifier)
+      return fail("lineloc disparity", kBadInput, args.calib + ": " + rectifier.error().message);
     const auto t0 = std::chrono::steady_clock::now();
     rect_left = cv::Mat();
     rect_right = cv::Mat();
     if (Status s = rectifier->rectify(*left, *right, rect_left, rect_right); !s) {
-      return fail(kBadInput, s.error().message);
+      return fail("lineloc disparity", kBadInput, s.error().message);
     }
     rectify_ms = ms_since(t0);
   }
   auto matcher = DisparityMatcher::create(options.disparity);
-  if (!matcher) return fail(kBadInput, matcher.error().message);
+  if (!matcher) return fail("lineloc disparity", kBadInput, matcher.error().message);
   cv::Mat measured, filled;
   const auto t0 = std::chrono::steady_clock::now();
   if (Status s = matcher->compute(rect_left, rect_right, measured, args.filled ? &filled : nullptr); !s) {
-    return fail(kBadInput, args.left + ": " + s.error().message);
+    return fail("lineloc disparity", kBadInput, args.left + ": " + s.error().message);
   }
   const double match_ms = ms_since(t0);
   const cv::Mat& result = args.filled ? filled : measured;
-  if (Status s = write_pfm(args.out, result); !s) return fail(kRuntimeFailure, s.error().message);
+  if (Status s = write_pfm(args.out, result); !s)
+    return fail("lineloc disparity", kRuntimeFailure, s.error().message);
   if (!args.png.empty()) {
     if (Status s = write_png(args.png, disparity_picture(result)); !s) {
-      return fail(kRuntimeFailure, s.error().message);
+      return fail("lineloc disparity", kRuntimeFailure, s.error().message);
     }
   }
   std::printf("%dx%d, %d disparities: measured density %.1f%%%s; rectify %.1f ms, match %.1f ms -> %s\n",

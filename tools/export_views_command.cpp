@@ -13,6 +13,7 @@
 
 #include "core/session/session.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/frame_scan_source.hpp"
 #include "tools/progress_bar.hpp"
 #include "tools/stereo_image_io.hpp"
@@ -21,7 +22,6 @@ namespace lineloc::tools {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 
 struct ExportViewsArgs {
   std::vector<std::string> sessions;
@@ -31,11 +31,6 @@ struct ExportViewsArgs {
   int outside_class = 11;  // CamVid "void", which train-classifier --ignore-class 11 skips
   bool force = false;
 };
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc: " << message << "\n";
-  return code;
-}
 
 // One frame to export: where its label image is and the name its pair gets.
 struct ExportItem {
@@ -97,7 +92,7 @@ int write_views(std::vector<OpenSession>& sessions, const ExportViewsArgs& args,
   std::error_code ec;
   for (const char* sub : {"images", "labels"}) {
     fs::create_directories(dir / sub, ec);
-    if (ec) return fail(kRuntimeFailure, (dir / sub).string() + ": " + ec.message());
+    if (ec) return fail("lineloc", kRuntimeFailure, (dir / sub).string() + ": " + ec.message());
   }
   ProgressBar bar("lineloc export-views");
   size_t done = 0;
@@ -105,20 +100,20 @@ int write_views(std::vector<OpenSession>& sessions, const ExportViewsArgs& args,
     for (size_t k = 0; k < s.items.size();) {
       const int scan = s.items[k].scan;
       auto views = s.source->rectified_left_views(scan);
-      if (!views) return fail(kRuntimeFailure, views.error().message);
+      if (!views) return fail("lineloc", kRuntimeFailure, views.error().message);
       for (; k < s.items.size() && s.items[k].scan == scan; ++k) {
         const ExportItem& item = s.items[k];
         auto labels = read_labels(item.labels);
-        if (!labels) return fail(kBadInput, labels.error().message);
+        if (!labels) return fail("lineloc", kBadInput, labels.error().message);
         cv::Mat rectified_labels;
         if (Status st = s.source->builder().rectifier().rectify_left_labels(
                 *labels, static_cast<uint8_t>(args.outside_class), rectified_labels);
             !st)
-          return fail(kBadInput, item.labels.string() + ": " + st.error().message);
+          return fail("lineloc", kBadInput, item.labels.string() + ": " + st.error().message);
         if (Status st = write_png(dir / "images" / item.name, (*views)[item.index]); !st)
-          return fail(kRuntimeFailure, st.error().message);
+          return fail("lineloc", kRuntimeFailure, st.error().message);
         if (Status st = write_png(dir / "labels" / item.name, rectified_labels); !st)
-          return fail(kRuntimeFailure, st.error().message);
+          return fail("lineloc", kRuntimeFailure, st.error().message);
         bar.update(static_cast<int>(++done), static_cast<int>(total));
       }
     }
@@ -131,18 +126,20 @@ int run_export(const ExportViewsArgs& args) {
   std::error_code ec;
   const fs::path out = fs::path(args.out).lexically_normal();
   if (fs::exists(out, ec) && (!fs::is_directory(out, ec) || (!fs::is_empty(out, ec) && !args.force))) {
-    return fail(kBadInput, args.out + ": exists and is not an empty folder (use --force to replace it)");
+    return fail("lineloc", kBadInput,
+                args.out + ": exists and is not an empty folder (use --force to replace it)");
   }
   std::vector<OpenSession> sessions;
   std::map<std::string, std::string> named;  // output prefix -> session, so two folders never collide
   size_t total = 0;
   for (const std::string& dir : args.sessions) {
     auto s = open_session(dir, args);
-    if (!s) return fail(kBadInput, s.error().message);
+    if (!s) return fail("lineloc", kBadInput, s.error().message);
     const std::string prefix = fs::path(dir).lexically_normal().filename().string();
     if (auto [it, fresh] = named.emplace(prefix, dir); !fresh) {
-      return fail(kBadInput, dir + " and " + it->second + " share the folder name '" + prefix +
-                                 "': their exported views would overwrite each other");
+      return fail("lineloc", kBadInput,
+                  dir + " and " + it->second + " share the folder name '" + prefix +
+                      "': their exported views would overwrite each other");
     }
     total += s->items.size();
     sessions.push_back(std::move(*s));
@@ -158,7 +155,8 @@ int run_export(const ExportViewsArgs& args) {
   if (!ec) fs::rename(staging, out, ec);
   if (ec) {
     fs::remove_all(staging, ec);
-    return fail(kRuntimeFailure, args.out + ": cannot move the exported views into place: " + ec.message());
+    return fail("lineloc", kRuntimeFailure,
+                args.out + ": cannot move the exported views into place: " + ec.message());
   }
   const cv::Size size = sessions.front().source->builder().rectifier().geometry().size;
   std::cout << "wrote " << total << " rectified left views (" << size.width << "x" << size.height

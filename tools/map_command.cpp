@@ -12,17 +12,11 @@
 #include "core/map/map_import.hpp"
 #include "core/map/map_yaml.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/render/map_render.hpp"
 
 namespace lineloc::tools {
 namespace {
-
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc: " << message << "\n";
-  return code;
-}
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -75,26 +69,28 @@ int run_import(const ImportArgs& args) {
   ImportOptions options;
   if (!args.origin.empty()) {
     const auto v = parse_numbers(args.origin, 2);
-    if (!v) return fail(kBadInput, "--origin '" + args.origin + "': expected LAT,LON in degrees");
+    if (!v) return fail("lineloc", kBadInput, "--origin '" + args.origin + "': expected LAT,LON in degrees");
     if (Status st = check_lat_lon({(*v)[0], (*v)[1]}); !st)
-      return fail(kBadInput, "--origin: " + st.error().message);
+      return fail("lineloc", kBadInput, "--origin: " + st.error().message);
     options.origin = GeoOrigin{(*v)[0], (*v)[1]};
   }
   if (!args.bbox.empty()) {
     const auto v = parse_numbers(args.bbox, 4);
-    if (!v) return fail(kBadInput, "--bbox '" + args.bbox + "': expected S,W,N,E in degrees");
+    if (!v) return fail("lineloc", kBadInput, "--bbox '" + args.bbox + "': expected S,W,N,E in degrees");
     const GeoBox box{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
-    if (Status st = check_geo_box(box); !st) return fail(kBadInput, "--bbox: " + st.error().message);
+    if (Status st = check_geo_box(box); !st)
+      return fail("lineloc", kBadInput, "--bbox: " + st.error().message);
     options.bbox = box;
   }
   Result<ImportedMap> imported = import_map(args.input, options);
-  if (!imported) return fail(kBadInput, imported.error().message);
+  if (!imported) return fail("lineloc", kBadInput, imported.error().message);
   const ImportCounts& c = imported->counts;
   if (imported->map.polygons.empty() && imported->map.segments.empty())
-    return fail(kBadInput, args.input + ": no buildings or lines to import (" +
-                               std::to_string(c.skipped_outside_bbox) + " outside the bbox, " +
-                               std::to_string(c.skipped_invalid) + " invalid)");
-  if (Status st = save_map(args.out, imported->map); !st) return fail(kRuntimeFailure, st.error().message);
+    return fail("lineloc", kBadInput,
+                args.input + ": no buildings or lines to import (" + std::to_string(c.skipped_outside_bbox) +
+                    " outside the bbox, " + std::to_string(c.skipped_invalid) + " invalid)");
+  if (Status st = save_map(args.out, imported->map); !st)
+    return fail("lineloc", kRuntimeFailure, st.error().message);
 
   std::cout << "imported " << to_string(imported->format) << " " << args.input << "\n"
             << "  buildings: " << c.buildings << " (" << c.rings << " rings), free segments: " << c.segments
@@ -113,7 +109,7 @@ int run_import(const ImportArgs& args) {
 
 int run_info(const std::string& path) {
   Result<LineMap> map = load_map_warn(path);
-  if (!map) return fail(kBadInput, map.error().message);
+  if (!map) return fail("lineloc", kBadInput, map.error().message);
   const std::vector<Segment> walls = map->walls();
   double length = 0;
   for (const Segment& w : walls) length += w.length();
@@ -135,9 +131,9 @@ struct RenderArgs {
 
 int run_render(const RenderArgs& args) {
   if (args.size < 64 || args.size > 16384)
-    return fail(kBadInput, "--size must be between 64 and 16384 pixels");
+    return fail("lineloc", kBadInput, "--size must be between 64 and 16384 pixels");
   Result<LineMap> map = load_map_warn(args.map);
-  if (!map) return fail(kBadInput, map.error().message);
+  if (!map) return fail("lineloc", kBadInput, map.error().message);
   Canvas::Options options;
   options.max_size_px = args.size;
   Canvas canvas(map->extent(), options);
@@ -149,7 +145,7 @@ int run_render(const RenderArgs& args) {
     legend.push_back({"wall segment", colours::kBlack, Canvas::LegendItem::Symbol::kLine});
   canvas.draw_legend(legend, Canvas::Corner::kTopRight);
   if (map_from_openstreetmap(*map)) canvas.draw_caption(kOsmAttribution, Canvas::Corner::kBottomRight);
-  if (Status st = canvas.save_png(args.out); !st) return fail(kRuntimeFailure, st.error().message);
+  if (Status st = canvas.save_png(args.out); !st) return fail("lineloc", kRuntimeFailure, st.error().message);
   std::cout << "wrote " << args.out << " (" << canvas.width() << "x" << canvas.height() << " px, "
             << fixed(canvas.pixels_per_metre(), 3) << " px/m)\n";
   return kOk;

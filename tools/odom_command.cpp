@@ -20,17 +20,12 @@
 #include "drivers/sim/route_tick_source.hpp"
 #include "drivers/sim/sim_can_bus.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 
 namespace lineloc::tools {
 namespace {
 
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 std::atomic<bool> g_interrupted{false};
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc odom: " << message << "\n";
-  return code;
-}
 
 struct OdomArgs {
   std::string can;
@@ -58,28 +53,30 @@ void print_increment(const drivers::OdometryIncrement& inc, const Pose2& pose) {
 }
 
 int run_odom(const OdomArgs& args) {
-  if (args.sim == !args.can.empty()) return fail(kBadInput, "give exactly one of --can IFACE and --sim");
-  if (args.count < 0) return fail(kBadInput, "-n must be >= 0");
+  if (args.sim == !args.can.empty())
+    return fail("lineloc odom", kBadInput, "give exactly one of --can IFACE and --sim");
+  if (args.count < 0) return fail("lineloc odom", kBadInput, "-n must be >= 0");
   drivers::CanOdometryConfig config;
   if (!args.config.empty()) {
     auto loaded = drivers::load_odometry_config(args.config);
-    if (!loaded) return fail(kBadInput, loaded.error().message);
+    if (!loaded) return fail("lineloc odom", kBadInput, loaded.error().message);
     config = *loaded;
   }
   TempDir temp;
   std::unique_ptr<drivers::sim::SimCanBus> bus;
   if (args.sim) {
     char pattern[] = "/tmp/lineloc-odom-XXXXXX";
-    if (mkdtemp(pattern) == nullptr) return fail(kRuntimeFailure, "cannot create a temporary folder");
+    if (mkdtemp(pattern) == nullptr)
+      return fail("lineloc odom", kRuntimeFailure, "cannot create a temporary folder");
     temp.path = pattern;
     auto run = drivers::sim::drive_route(drivers::sim::block_town(), 4, 10.0, 0.0, args.seed);
-    if (!run) return fail(kRuntimeFailure, run.error().message);
+    if (!run) return fail("lineloc odom", kRuntimeFailure, run.error().message);
     drivers::sim::SimCanBusOptions bus_options;
     bus_options.socket_path = temp.path + "/can.sock";
     bus_options.seed = args.seed;
     auto started = drivers::sim::SimCanBus::start(
         bus_options, std::make_unique<drivers::sim::RouteTickSource>(*run, config));
-    if (!started) return fail(kRuntimeFailure, started.error().message);
+    if (!started) return fail("lineloc odom", kRuntimeFailure, started.error().message);
     bus = std::move(*started);
     config.interface = "unix:" + bus_options.socket_path;
   } else {
@@ -91,9 +88,9 @@ int run_odom(const OdomArgs& args) {
   if (Status s =
           driver.configure(config, [&queue](const drivers::OdometryIncrement& i) { return queue.push(i); });
       !s) {
-    return fail(kBadInput, s.error().message);
+    return fail("lineloc odom", kBadInput, s.error().message);
   }
-  if (Status s = driver.start(); !s) return fail(kRuntimeFailure, s.error().message);
+  if (Status s = driver.start(); !s) return fail("lineloc odom", kRuntimeFailure, s.error().message);
 
   signal(SIGINT, [](int) { g_interrupted = true; });
   signal(SIGTERM, [](int) { g_interrupted = true; });

@@ -16,12 +16,12 @@
 #include "drivers/biclops/biclops_driver.hpp"
 #include "drivers/sim/biclops_sim.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 
 namespace lineloc::tools {
 namespace {
 
 namespace bc = drivers::biclops;
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 
 struct PtuAction {
   enum Kind { kHome, kMove, kSweep, kStatus } kind;
@@ -36,11 +36,6 @@ struct PtuArgs {
   double velocity = 90, settle = 0.25;
   std::vector<std::string> words;
 };
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc ptu: " << message << "\n";
-  return code;
-}
 
 bool number(const std::string& s, double* v) {
   char* end = nullptr;
@@ -130,7 +125,8 @@ bool run_action(bc::BiclopsDriver& d, const PtuAction& a) {
 }
 
 int run_ptu(const PtuArgs& args) {
-  if (args.sim == !args.port.empty()) return fail(kBadInput, "give exactly one of --port DEV and --sim");
+  if (args.sim == !args.port.empty())
+    return fail("lineloc ptu", kBadInput, "give exactly one of --port DEV and --sim");
   bc::BiclopsOptions o;
   o.link.port = args.port;
   o.link.baud = args.baud;
@@ -139,19 +135,20 @@ int run_ptu(const PtuArgs& args) {
   o.acceleration_deg_s2 = args.velocity * 4;
   o.settle_s = args.settle;
   Result<std::vector<PtuAction>> actions = parse_actions(args.words, o.limits);
-  if (!actions) return fail(kBadInput, actions.error().message);
+  if (!actions) return fail("lineloc ptu", kBadInput, actions.error().message);
 
   std::unique_ptr<drivers::sim::BiclopsSim> sim;
   std::string sim_dir;
   if (args.sim) {
     char tmpl[] = "/tmp/lineloc-ptu-XXXXXX";
-    if (!mkdtemp(tmpl)) return fail(kRuntimeFailure, "cannot create a folder for the simulated head's pty");
+    if (!mkdtemp(tmpl))
+      return fail("lineloc ptu", kRuntimeFailure, "cannot create a folder for the simulated head's pty");
     sim_dir = tmpl;
     drivers::sim::BiclopsSimOptions so;
     so.path = sim_dir + "/biclops";
     so.seed = args.sim_seed;
     sim = std::make_unique<drivers::sim::BiclopsSim>(so);
-    if (Status st = sim->start(); !st) return fail(kRuntimeFailure, st.error().message);
+    if (Status st = sim->start(); !st) return fail("lineloc ptu", kRuntimeFailure, st.error().message);
     o.link.port = so.path;
     std::cerr << "lineloc ptu: simulated head on " << so.path << "\n";
   }
@@ -159,8 +156,9 @@ int run_ptu(const PtuArgs& args) {
   {
     bc::BiclopsDriver driver;
     Status st = driver.configure(o);
-    if (!st) code = fail(kBadInput, st.error().message);
-    if (code == kOk && !(st = driver.start())) code = fail(kRuntimeFailure, st.error().message);
+    if (!st) code = fail("lineloc ptu", kBadInput, st.error().message);
+    if (code == kOk && !(st = driver.start()))
+      code = fail("lineloc ptu", kRuntimeFailure, st.error().message);
     for (std::size_t i = 0; code == kOk && i < actions->size(); ++i)
       if (!run_action(driver, (*actions)[i])) code = kRuntimeFailure;
     driver.stop();

@@ -17,17 +17,11 @@
 #include "sim/session/simulated_session.hpp"
 #include "tools/commands.hpp"
 #include "tools/default_paths.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/progress_bar.hpp"
 
 namespace lineloc::tools {
 namespace {
-
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc: " << message << "\n";
-  return code;
-}
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -59,14 +53,15 @@ int setup_frames(SimArgs& args) {
   sim::FrameOptions& f = args.options.frames;
   if (!args.frames) {
     if (args.labels || args.debug_images || !args.camera.empty()) {
-      return fail(kBadInput, "--camera, --labels and --debug-images need --frames");
+      return fail("lineloc", kBadInput, "--camera, --labels and --debug-images need --frames");
     }
     return kOk;
   }
   const std::string path = args.camera.empty() ? default_camera_path() : args.camera;
   Result<CameraDescription> camera = read_camera_description(path);
-  if (!camera) return fail(kBadInput, camera.error().message);
-  if (Status st = sim::check_renderable(*camera, path); !st) return fail(kBadInput, st.error().message);
+  if (!camera) return fail("lineloc", kBadInput, camera.error().message);
+  if (Status st = sim::check_renderable(*camera, path); !st)
+    return fail("lineloc", kBadInput, st.error().message);
   f.enabled = true;
   f.camera = std::move(*camera);
   f.camera_source = path;
@@ -80,27 +75,28 @@ int run_sim(SimArgs& args) {
   const auto started = Clock::now();
   sim::SimOptions& o = args.options;
   if (args.trees != "on" && args.trees != "off")
-    return fail(kBadInput, "--trees '" + args.trees + "': expected on or off");
+    return fail("lineloc", kBadInput, "--trees '" + args.trees + "': expected on or off");
   o.world.trees.enabled = args.trees == "on";
   o.write_classifier = !args.no_classifier;
   o.drive.kidnap_before_scan = args.kidnap;
   if (const int code = setup_frames(args); code != kOk) return code;
-  if (Status st = sim::check_sim_options(o); !st) return fail(kBadInput, st.error().message);
+  if (Status st = sim::check_sim_options(o); !st) return fail("lineloc", kBadInput, st.error().message);
   std::error_code ec;
   if (std::filesystem::exists(args.out, ec) && (!std::filesystem::is_directory(args.out, ec) ||
                                                 (!std::filesystem::is_empty(args.out, ec) && !args.force))) {
-    return fail(kBadInput, args.out + ": exists and is not an empty folder (use --force to replace it)");
+    return fail("lineloc", kBadInput,
+                args.out + ": exists and is not an empty folder (use --force to replace it)");
   }
 
   MapLoadReport report;
   Result<LineMap> map = load_map(args.map, &report);
-  if (!map) return fail(kBadInput, map.error().message);
+  if (!map) return fail("lineloc", kBadInput, map.error().message);
   if (report.anything_dropped())
     std::cerr << "lineloc: warning: " << args.map << ": " << describe_drops(report) << "\n";
 
   std::cerr << "lineloc sim: world, route and odometry (seed " << o.seed << ")...\n";
   Result<sim::SimulatedSession> session = sim::plan_session(*map, o);
-  if (!session) return fail(kBadInput, args.map + ": " + session.error().message);
+  if (!session) return fail("lineloc", kBadInput, args.map + ": " + session.error().message);
 
   if (o.frames.enabled) {
     std::cerr << "lineloc sim: rendering " << o.scan.pans_deg.size() << " raw frames per scan ("
@@ -113,7 +109,7 @@ int run_sim(SimArgs& args) {
         bar.update(static_cast<int>(done), static_cast<int>(total));
       });
   bar.finish();
-  if (!written) return fail(kRuntimeFailure, written.error().message);
+  if (!written) return fail("lineloc", kRuntimeFailure, written.error().message);
 
   const std::vector<std::size_t>& pts = written->points_per_scan;
   const double mean =

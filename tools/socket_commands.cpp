@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/socket_client.hpp"
 #include "tools/socket_format.hpp"
 
 namespace lineloc::tools {
 namespace {
 
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 constexpr int kReplyTimeoutMs = 5000;
 constexpr double kRad = std::numbers::pi / 180.0;
 
@@ -36,9 +36,8 @@ struct SocketArgs {
   bool grid = false;                // watch: ask for GRID (v1.1)
 };
 
-int fail(const char* command, int code, const std::string& message) {
-  std::cerr << "lineloc " << command << ": " << message << "\n";
-  return code;
+int fail_command(const char* command, int code, const std::string& message) {
+  return fail(std::string("lineloc ") + command, code, message);
 }
 
 // The next reply that is not a streamed POSE (a watching connection may interleave them).
@@ -51,37 +50,37 @@ Result<protocol::ServerMessage> next_reply(SocketClient& client, std::string* ra
 
 int run_pose(const SocketArgs& a) {
   auto client = SocketClient::connect(resolve_socket_path(a.socket));
-  if (!client) return fail("pose", kRuntimeFailure, client.error().message);
+  if (!client) return fail_command("pose", kRuntimeFailure, client.error().message);
   if (Status s = client->send(protocol::PollRequest{}); !s)
-    return fail("pose", kRuntimeFailure, s.error().message);
+    return fail_command("pose", kRuntimeFailure, s.error().message);
   std::string raw;
   auto reply = client->read_message(kReplyTimeoutMs, &raw);
-  if (!reply) return fail("pose", kRuntimeFailure, reply.error().message);
+  if (!reply) return fail_command("pose", kRuntimeFailure, reply.error().message);
   if (const auto* e = std::get_if<protocol::ErrorMessage>(&*reply))
-    return fail("pose", kRuntimeFailure, e->message);
+    return fail_command("pose", kRuntimeFailure, e->message);
   const auto* pose = std::get_if<protocol::PoseMessage>(&*reply);
-  if (pose == nullptr) return fail("pose", kRuntimeFailure, "expected POSE, got: " + raw);
+  if (pose == nullptr) return fail_command("pose", kRuntimeFailure, "expected POSE, got: " + raw);
   std::cout << (a.json ? raw : format_pose(*pose)) << "\n";
   return kOk;
 }
 
 int run_watch(const SocketArgs& a) {
-  if (a.count < 0) return fail("watch", kBadInput, "-n must be >= 0 (0: until interrupted)");
+  if (a.count < 0) return fail_command("watch", kBadInput, "-n must be >= 0 (0: until interrupted)");
   auto client = SocketClient::connect(resolve_socket_path(a.socket));
-  if (!client) return fail("watch", kRuntimeFailure, client.error().message);
+  if (!client) return fail_command("watch", kRuntimeFailure, client.error().message);
   if ((a.particles > 0 || a.grid) && client->version().proto_minor < 1) {
-    return fail("watch", kRuntimeFailure,
-                "--particles and --grid need protocol 1.1; linelocd " + client->version().release +
-                    " speaks 1." + std::to_string(client->version().proto_minor));
+    return fail_command("watch", kRuntimeFailure,
+                        "--particles and --grid need protocol 1.1; linelocd " + client->version().release +
+                            " speaks 1." + std::to_string(client->version().proto_minor));
   }
   protocol::WatchRequest request;
   request.particles = a.particles;
   request.grid = a.grid;
-  if (Status s = client->send(request); !s) return fail("watch", kRuntimeFailure, s.error().message);
+  if (Status s = client->send(request); !s) return fail_command("watch", kRuntimeFailure, s.error().message);
   std::ofstream tum;
   if (!a.tum.empty()) {
     tum.open(a.tum, std::ios::trunc);
-    if (!tum) return fail("watch", kBadInput, "--tum " + a.tum + ": cannot write it");
+    if (!tum) return fail_command("watch", kBadInput, "--tum " + a.tum + ": cannot write it");
     tum << "# linelocd scan poses: t x y z qx qy qz qw (map frame)\n";
   }
   long printed = 0;
@@ -93,7 +92,7 @@ int run_watch(const SocketArgs& a) {
       std::cerr << "lineloc watch: linelocd closed the connection (it stopped)\n";
       return kOk;  // watching until the daemon ends is a normal way to finish
     }
-    if (!m) return fail("watch", kRuntimeFailure, m.error().message);
+    if (!m) return fail_command("watch", kRuntimeFailure, m.error().message);
     if (const auto* pose = std::get_if<protocol::PoseMessage>(&*m)) {
       // Odometry poses come at CAN rate; a person reading along wants a few a second (scan poses always).
       const bool thinned = a.max_rate > 0 && pose->source == protocol::PoseSource::kOdom &&
@@ -123,16 +122,16 @@ int run_watch(const SocketArgs& a) {
 
 int run_status(const SocketArgs& a) {
   auto client = SocketClient::connect(resolve_socket_path(a.socket));
-  if (!client) return fail("status", kRuntimeFailure, client.error().message);
+  if (!client) return fail_command("status", kRuntimeFailure, client.error().message);
   if (Status s = client->send(protocol::StatusRequest{}); !s)
-    return fail("status", kRuntimeFailure, s.error().message);
+    return fail_command("status", kRuntimeFailure, s.error().message);
   std::string raw;
   auto reply = next_reply(*client, &raw);
-  if (!reply) return fail("status", kRuntimeFailure, reply.error().message);
+  if (!reply) return fail_command("status", kRuntimeFailure, reply.error().message);
   if (const auto* e = std::get_if<protocol::ErrorMessage>(&*reply))
-    return fail("status", kRuntimeFailure, e->message);
+    return fail_command("status", kRuntimeFailure, e->message);
   const auto* status = std::get_if<protocol::StatusMessage>(&*reply);
-  if (status == nullptr) return fail("status", kRuntimeFailure, "expected STATUS, got: " + raw);
+  if (status == nullptr) return fail_command("status", kRuntimeFailure, "expected STATUS, got: " + raw);
   if (a.json) {
     std::cout << raw << "\n";
   } else {
@@ -147,26 +146,28 @@ int run_status(const SocketArgs& a) {
 // its STATUS is the request's refusal (core/protocol/codec.hpp).
 int send_and_confirm(const char* command, const SocketArgs& a, const protocol::Request& request) {
   auto client = SocketClient::connect(resolve_socket_path(a.socket));
-  if (!client) return fail(command, kRuntimeFailure, client.error().message);
-  if (Status s = client->send(request); !s) return fail(command, kRuntimeFailure, s.error().message);
+  if (!client) return fail_command(command, kRuntimeFailure, client.error().message);
+  if (Status s = client->send(request); !s) return fail_command(command, kRuntimeFailure, s.error().message);
   if (Status s = client->send(protocol::StatusRequest{}); !s)
-    return fail(command, kRuntimeFailure, s.error().message);
+    return fail_command(command, kRuntimeFailure, s.error().message);
   std::string raw;
   auto reply = next_reply(*client, &raw);
-  if (!reply) return fail(command, kRuntimeFailure, reply.error().message);
+  if (!reply) return fail_command(command, kRuntimeFailure, reply.error().message);
   if (const auto* e = std::get_if<protocol::ErrorMessage>(&*reply)) {
     if (a.json) std::cout << raw << "\n";
-    return fail(command, kRuntimeFailure, "linelocd refused: " + e->message);
+    return fail_command(command, kRuntimeFailure, "linelocd refused: " + e->message);
   }
   if (!std::holds_alternative<protocol::StatusMessage>(*reply))
-    return fail(command, kRuntimeFailure, "unexpected reply: " + raw);
+    return fail_command(command, kRuntimeFailure, "unexpected reply: " + raw);
   return kOk;
 }
 
 int run_set_pose(const SocketArgs& a) {
-  if (a.position.size() < 2 || a.position.size() > 3) return fail("set-pose", kBadInput, "give X Y [THETA]");
+  if (a.position.size() < 2 || a.position.size() > 3)
+    return fail_command("set-pose", kBadInput, "give X Y [THETA]");
   for (const double v : a.position) {
-    if (!std::isfinite(v)) return fail("set-pose", kBadInput, "X, Y and THETA must be finite numbers");
+    if (!std::isfinite(v))
+      return fail_command("set-pose", kBadInput, "X, Y and THETA must be finite numbers");
   }
   protocol::SetPoseRequest r;
   r.x = a.position[0];
@@ -174,14 +175,15 @@ int run_set_pose(const SocketArgs& a) {
   if (a.position.size() == 3) r.theta = a.position[2] * kRad;
   if (a.sigma_xy) {
     if (!std::isfinite(*a.sigma_xy) || *a.sigma_xy <= 0)
-      return fail("set-pose", kBadInput, "--sigma-xy must be > 0 (metres)");
+      return fail_command("set-pose", kBadInput, "--sigma-xy must be > 0 (metres)");
     r.sigma_xy = *a.sigma_xy;
   }
   if (a.sigma_deg) {
     if (!r.theta)
-      return fail("set-pose", kBadInput, "--sigma-theta needs THETA (without it the orientation is unknown)");
+      return fail_command("set-pose", kBadInput,
+                          "--sigma-theta needs THETA (without it the orientation is unknown)");
     if (!std::isfinite(*a.sigma_deg) || *a.sigma_deg <= 0) {
-      return fail("set-pose", kBadInput, "--sigma-theta must be > 0 (degrees)");
+      return fail_command("set-pose", kBadInput, "--sigma-theta must be > 0 (degrees)");
     }
     r.sigma_theta = *a.sigma_deg * kRad;
   }

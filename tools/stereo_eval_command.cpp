@@ -23,12 +23,12 @@
 #include "core/stereo/disparity_matcher.hpp"
 #include "core/stereo/stereo_options_yaml.hpp"
 #include "tools/commands.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/stereo_image_io.hpp"
 
 namespace lineloc::tools {
 namespace {
 
-constexpr int kBadInput = 2;
 constexpr double kBadThreshold = 2.0;  // bad-2.0
 constexpr double kAcceptBad = 10.0;    // issue 3, acceptance 1
 constexpr double kAcceptRatio = 1.5;
@@ -39,11 +39,6 @@ struct StereoEvalArgs {
   int max_disp = 0;  // 0: the stereo_match.cpp rule
   bool json = false;
 };
-
-int fail(int code, const std::string& message) {
-  std::cerr << "lineloc stereo-eval: " << message << "\n";
-  return code;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -73,30 +68,32 @@ int run_stereo_eval(const StereoEvalArgs& args) {
   StereoOptions options;
   if (!args.options.empty()) {
     auto loaded = load_stereo_options(args.options);
-    if (!loaded) return fail(kBadInput, loaded.error().message);
+    if (!loaded) return fail("lineloc stereo-eval", kBadInput, loaded.error().message);
     options = *loaded;
   }
   auto left = read_image(args.left);
-  if (!left) return fail(kBadInput, left.error().message);
+  if (!left) return fail("lineloc stereo-eval", kBadInput, left.error().message);
   auto right = read_image(args.right);
-  if (!right) return fail(kBadInput, right.error().message);
+  if (!right) return fail("lineloc stereo-eval", kBadInput, right.error().message);
   if (Status s = check_pair(args.left, *left, args.right, *right); !s)
-    return fail(kBadInput, s.error().message);
+    return fail("lineloc stereo-eval", kBadInput, s.error().message);
   cv::Mat gt;
-  if (!std::filesystem::is_regular_file(args.gt)) return fail(kBadInput, args.gt + ": no such file");
+  if (!std::filesystem::is_regular_file(args.gt))
+    return fail("lineloc stereo-eval", kBadInput, args.gt + ": no such file");
   if (cv::ximgproc::readGT(args.gt, gt) != 0) {
-    return fail(kBadInput, args.gt + ": not a ground-truth disparity (8-bit grey Middlebury or MPI-Sintel)");
+    return fail("lineloc stereo-eval", kBadInput,
+                args.gt + ": not a ground-truth disparity (8-bit grey Middlebury or MPI-Sintel)");
   }
   if (gt.size() != left->size())
-    return fail(kBadInput, args.gt + ": ground truth is not the size of the images");
+    return fail("lineloc stereo-eval", kBadInput, args.gt + ": ground truth is not the size of the images");
   const int num_disp = args.max_disp > 0 ? (args.max_disp + 15) / 16 * 16 : ((left->cols / 8) + 15) & -16;
   options.disparity.num_disparities = num_disp;
   auto matcher = DisparityMatcher::create(options.disparity);
-  if (!matcher) return fail(kBadInput, matcher.error().message);
+  if (!matcher) return fail("lineloc stereo-eval", kBadInput, matcher.error().message);
   auto baseline = baseline_matcher(num_disp, left->channels());
   const cv::Rect roi = matcher_roi(left->size(), 0, num_disp, baseline->getBlockSize());
   if (roi.width <= 0 || roi.height <= 0)
-    return fail(kBadInput, "the disparity range is wider than the images");
+    return fail("lineloc stereo-eval", kBadInput, "the disparity range is wider than the images");
 
   cv::Mat base_fixed, measured, filled;
   std::vector<double> base_ms, ours_ms;
@@ -104,7 +101,8 @@ int run_stereo_eval(const StereoEvalArgs& args) {
     auto t0 = std::chrono::steady_clock::now();
     baseline->compute(*left, *right, base_fixed);
     auto t1 = std::chrono::steady_clock::now();
-    if (Status s = matcher->compute(*left, *right, measured, &filled); !s) return fail(1, s.error().message);
+    if (Status s = matcher->compute(*left, *right, measured, &filled); !s)
+      return fail("lineloc stereo-eval", 1, s.error().message);
     auto t2 = std::chrono::steady_clock::now();
     base_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     ours_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
@@ -115,7 +113,7 @@ int run_stereo_eval(const StereoEvalArgs& args) {
   auto measured_score = score_disparity(gt, measured, roi, kBadThreshold);
   auto filled_score = score_disparity(gt, filled, roi, kBadThreshold);
   for (const auto* s : {&base_score, &measured_score, &filled_score}) {
-    if (!*s) return fail(kBadInput, args.gt + ": " + s->error().message);
+    if (!*s) return fail("lineloc stereo-eval", kBadInput, args.gt + ": " + s->error().message);
   }
   const double base_t = median(base_ms), ours_t = median(ours_ms), ratio = ours_t / base_t;
   const bool met = filled_score->bad_percent <= kAcceptBad && ratio <= kAcceptRatio;

@@ -8,14 +8,13 @@
 
 #include "tools/commands.hpp"
 #include "tools/default_paths.hpp"
+#include "tools/exit_codes.hpp"
 #include "tools/socket_client.hpp"
 #include "tools/ui/ui_options.hpp"
 #include "tools/ui/ui_server.hpp"
 
 namespace lineloc::tools {
 namespace {
-
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop = true; }

@@ -10,7 +10,7 @@ namespace {
 
 using nlohmann::json;
 
-struct ParseFailure {
+struct GeoJsonFailure {
   std::string message;
 };
 
@@ -38,7 +38,7 @@ class GeoJsonReader {
   [[noreturn]] void fail(const std::string& where, const std::string& reason) const {
     std::string msg = source_ + ": " + (where.empty() ? "" : where + ": ") + reason;
     if (!feature_id_.empty()) msg += " (feature id \"" + feature_id_ + "\")";
-    throw ParseFailure{msg};
+    throw GeoJsonFailure{msg};
   }
 
   static std::string join(const std::string& base, const std::string& key) {
@@ -191,7 +191,7 @@ Result<GeoFeatures> parse_geojson(const std::string& text, const std::string& so
   }
   try {
     return GeoJsonReader(source_name).read(root);
-  } catch (const ParseFailure& f) {
+  } catch (const GeoJsonFailure& f) {
     return Error{f.message};
   } catch (const json::exception& e) {  // should not happen: shapes are checked before access
     return Error{source_name + ": " + e.what()};

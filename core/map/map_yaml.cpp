@@ -19,7 +19,7 @@ namespace lineloc {
 namespace {
 
 // Thrown inside the parser only; load/parse turn it into an Error at the API boundary.
-struct ParseFailure {
+struct MapYamlFailure {
   std::string message;
 };
 
@@ -70,7 +70,7 @@ class MapParser {
     if (!mark.is_null()) msg += ":" + std::to_string(mark.line + 1);
     msg += ": ";
     if (!where.empty()) msg += where + ": ";
-    throw ParseFailure{msg + reason};
+    throw MapYamlFailure{msg + reason};
   }
 
   void check_version(const YAML::Node& root) const {
@@ -287,7 +287,7 @@ Result<LineMap> parse_map_yaml(const std::string& text, const std::string& sourc
     LineMap map = MapParser(source_name, local).parse(root);
     if (report) *report = local;
     return map;
-  } catch (const ParseFailure& f) {
+  } catch (const MapYamlFailure& f) {
     return Error{f.message};
   } catch (const YAML::ParserException& e) {
     return Error{source_name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg};

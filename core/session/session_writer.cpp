@@ -14,7 +14,7 @@ namespace lineloc {
 namespace fs = std::filesystem;
 namespace {
 
-std::string exact(double v) {
+std::string exact_shortest(double v) {
   char buf[400];
   const auto res = std::to_chars(buf, buf + sizeof(buf), v);
   return std::string(buf, res.ptr);
@@ -67,9 +67,10 @@ Status write_session_yaml(const fs::path& dir, const fs::path& map_relative,
     if (p.sigma_theta && !p.theta)
       return Error{file.string() + ": initial_pose has sigma_theta without theta"};
     text += "# metres; theta and sigma_theta in radians (absent = orientation unknown)\n";
-    text += "initial_pose: {x: " + exact(p.x) + ", y: " + exact(p.y) + ", sigma_xy: " + exact(p.sigma_xy);
-    if (p.theta) text += ", theta: " + exact(*p.theta);
-    if (p.sigma_theta) text += ", sigma_theta: " + exact(*p.sigma_theta);
+    text += "initial_pose: {x: " + exact_shortest(p.x) + ", y: " + exact_shortest(p.y) +
+            ", sigma_xy: " + exact_shortest(p.sigma_xy);
+    if (p.theta) text += ", theta: " + exact_shortest(*p.theta);
+    if (p.sigma_theta) text += ", sigma_theta: " + exact_shortest(*p.sigma_theta);
     text += "}\n";
   }
   return write_text(file, text);

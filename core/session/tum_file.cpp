@@ -40,7 +40,7 @@ double quaternion_yaw(double qx, double qy, double qz, double qw) {
 
 // Shortest text that reads back to the same double, in fixed notation (no exponent, which some TUM readers
 // choke on). Timestamps are unix seconds, so anything coarser would lose sub-microsecond stamps.
-std::string exact(double v) {
+std::string exact_fixed(double v) {
   char buf[400];
   const auto res = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed);
   return std::string(buf, res.ptr);
@@ -76,8 +76,8 @@ Result<std::vector<StampedPose>> read_tum(const std::filesystem::path& path) {
     const double qnorm = std::sqrt(v[4] * v[4] + v[5] * v[5] + v[6] * v[6] + v[7] * v[7]);
     if (qnorm < 1e-9) return Error{where(path, line_no) + "quaternion has zero length"};
     if (!poses.empty() && v[0] < poses.back().t) {
-      return Error{where(path, line_no) + "time goes backwards (" + exact(v[0]) + " after " +
-                   exact(poses.back().t) + ")"};
+      return Error{where(path, line_no) + "time goes backwards (" + exact_fixed(v[0]) + " after " +
+                   exact_fixed(poses.back().t) + ")"};
     }
     poses.push_back({v[0], Pose2{v[1], v[2], quaternion_yaw(v[4], v[5], v[6], v[7])}});
   }
@@ -93,8 +93,8 @@ Status write_tum(const std::filesystem::path& path, const std::vector<StampedPos
       return Error{path.string() + ": pose " + std::to_string(i) + " has a non-finite value"};
     }
     if (i > 0 && p.t < poses[i - 1].t) {
-      return Error{path.string() + ": pose " + std::to_string(i) + " goes back in time (" + exact(p.t) +
-                   " after " + exact(poses[i - 1].t) + ")"};
+      return Error{path.string() + ": pose " + std::to_string(i) + " goes back in time (" + exact_fixed(p.t) +
+                   " after " + exact_fixed(poses[i - 1].t) + ")"};
     }
   }
   std::ofstream out(path, std::ios::trunc);
@@ -103,8 +103,8 @@ Status write_tum(const std::filesystem::path& path, const std::vector<StampedPos
   for (const StampedPose& p : poses) {
     // A pure rotation about z: q = (0, 0, sin(theta/2), cos(theta/2)).
     const double half = 0.5 * p.pose.theta;
-    out << exact(p.t) << ' ' << exact(p.pose.x) << ' ' << exact(p.pose.y) << " 0 0 0 "
-        << exact(std::sin(half)) << ' ' << exact(std::cos(half)) << '\n';
+    out << exact_fixed(p.t) << ' ' << exact_fixed(p.pose.x) << ' ' << exact_fixed(p.pose.y) << " 0 0 0 "
+        << exact_fixed(std::sin(half)) << ' ' << exact_fixed(std::cos(half)) << '\n';
   }
   out.flush();
   if (!out) return Error{path.string() + ": write failed (disk full?)"};

@@ -9,7 +9,6 @@ namespace {
 
 constexpr std::array<Axis, kAxisCount> kAxes{Axis::kPan, Axis::kTilt};
 constexpr uint16_t kBothAxes = axis_mask(Axis::kPan) | axis_mask(Axis::kTilt);
-constexpr uint16_t kFailureEvents = event::kMotionError | event::kPositiveLimit | event::kNegativeLimit;
 
 }  // namespace
 
@@ -140,7 +139,7 @@ Result<std::array<uint16_t, kAxisCount>> BiclopsDriver::wait_events(uint16_t mas
       Result<Reply> r = req(a, Opcode::kGetEventStatus);
       if (!r) return r.error();
       seen[static_cast<int>(a)] = r->value16();
-      if ((r->value16() & kFailureEvents) && !(r->value16() & despite)) {
+      if ((r->value16() & event::kFailures) && !(r->value16() & despite)) {
         char msg[96];
         std::snprintf(msg, sizeof msg, "biclops: %s axis stopped by a limit or motion error (events 0x%02x)",
                       a == Axis::kPan ? "pan" : "tilt", r->value16());
@@ -159,7 +158,7 @@ Result<PanTilt> BiclopsDriver::move_once(const std::array<int32_t, kAxisCount>& 
   for (Axis a : kAxes) {
     if (Status st = set32(a, Opcode::kSetPosition, counts[static_cast<int>(a)]); !st) return st.error();
     // ResetEventStatus clears the bits that are 0 in its mask: forget the last move's completion and limits.
-    const auto keep = static_cast<uint16_t>(~(event::kMotionComplete | kFailureEvents));
+    const auto keep = static_cast<uint16_t>(~(event::kMotionComplete | event::kFailures));
     if (Status st = set16(a, Opcode::kResetEventStatus, keep); !st) return st.error();
   }
   if (Status st = set16(Axis::kPan, Opcode::kMultiUpdate, kBothAxes); !st) return st.error();

@@ -12,7 +12,6 @@ namespace lineloc::drivers::biclops {
 
 namespace {
 
-constexpr uint16_t kFailureEvents = event::kMotionError | event::kPositiveLimit | event::kNegativeLimit;
 constexpr int32_t kZeroToleranceCounts = 2;
 constexpr double kFineBackoffDeg = 2;
 
@@ -37,7 +36,7 @@ Result<HomingResult> BiclopsDriver::home() {
 }
 
 Status BiclopsDriver::move_axis_and_wait(Axis axis, int32_t counts) {
-  const auto clear_motion = static_cast<uint16_t>(~(event::kMotionComplete | kFailureEvents));
+  const auto clear_motion = static_cast<uint16_t>(~(event::kMotionComplete | event::kFailures));
   if (Status st = set16(axis, Opcode::kResetEventStatus, clear_motion); !st) return st;
   if (Status st = set32(axis, Opcode::kSetPosition, counts); !st) return st;
   if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();
@@ -49,7 +48,7 @@ Result<int32_t> BiclopsDriver::capture_edge(Axis axis, int32_t toward_counts) {
   // Reading the capture register re-arms it; then forget any earlier CaptureReceived.
   if (Result<Reply> rearm = req(axis, Opcode::kGetCaptureValue); !rearm) return rearm.error();
   const auto clear =
-      static_cast<uint16_t>(~(event::kMotionComplete | event::kCaptureReceived | kFailureEvents));
+      static_cast<uint16_t>(~(event::kMotionComplete | event::kCaptureReceived | event::kFailures));
   if (Status st = set16(axis, Opcode::kResetEventStatus, clear); !st) return st.error();
   if (Status st = set32(axis, Opcode::kSetPosition, toward_counts); !st) return st.error();
   if (Result<Reply> u = req(axis, Opcode::kUpdate); !u) return u.error();

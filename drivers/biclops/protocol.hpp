@@ -43,6 +43,8 @@ constexpr uint16_t kMotionError = 0x10;
 constexpr uint16_t kPositiveLimit = 0x20;
 constexpr uint16_t kNegativeLimit = 0x40;
 constexpr uint16_t kInstructionError = 0x80;
+// The events that end a move badly: what the driver and the homing check after every motion.
+constexpr uint16_t kFailures = kMotionError | kPositiveLimit | kNegativeLimit;
 }  // namespace event
 
 namespace signal {

@@ -1,11 +1,12 @@
 #include "daemon/pipeline/rate_meter.hpp"
+#include "tests/unit/support/clock.hpp"
 
 #include <gtest/gtest.h>
 
 namespace lineloc::daemon {
 namespace {
 
-constexpr int64_t kSecond = 1'000'000'000;
+using ::lineloc::testing::kSecond;
 
 TEST(RateMeter, ZeroUntilTheSamplesSpanLongEnough) {
   RateMeter meter;

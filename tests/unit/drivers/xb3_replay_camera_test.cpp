@@ -12,7 +12,7 @@ namespace {
 
 using std::chrono::milliseconds;
 
-SimCameraOptions unpaced() {
+SimCameraOptions unpaced_sim_camera() {
   SimCameraOptions options;
   options.paced = false;
   return options;
@@ -33,7 +33,7 @@ class Xb3ReplayCamera : public ::testing::TestWithParam<ColourCoding> {
 
 TEST_P(Xb3ReplayCamera, RecordedFramesReplayByteForByte) {
   // Record 5 simulated frames, each made distinct so a mix-up of files would show.
-  SimCameraSource sim(unpaced());
+  SimCameraSource sim(unpaced_sim_camera());
   ASSERT_TRUE(sim.configure(config_).ok());
   ASSERT_TRUE(sim.start().ok());
   FrameRecorder recorder(dir_);

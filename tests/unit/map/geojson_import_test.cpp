@@ -9,7 +9,7 @@
 namespace lineloc {
 namespace {
 
-std::string parse_error(const std::string& text) {
+std::string geojson_error(const std::string& text) {
   Result<GeoFeatures> features = parse_geojson(text, "bad.geojson");
   EXPECT_FALSE(features.ok()) << text;
   return features.ok() ? std::string() : features.error().message;
@@ -84,33 +84,33 @@ TEST(GeoJsonImportTest, BareGeometryAndSingleFeature) {
 }
 
 TEST(GeoJsonImportTest, ErrorsNameTheFeatureAndPlace) {
-  std::string msg = parse_error(R"({"type": "FeatureCollection", "features": [
+  std::string msg = geojson_error(R"({"type": "FeatureCollection", "features": [
     {"type": "Feature", "geometry": {"type": "Point", "coordinates": [0, 0]}},
     {"type": "Feature", "geometry": {"type": "Point", "coordinates": [0, 0]}},
     {"type": "Feature", "geometry": {"type": "Point", "coordinates": [0, 0]}},
     {"type": "Feature", "id": "way/9", "geometry": {"type": "Polygon", "coordinates": [[[0,0],[1,0],[1],[0,0]]]}}]})");
   EXPECT_EQ(
       msg, "bad.geojson: features[3].geometry.coordinates[0][2]: expected [lon, lat] (feature id \"way/9\")");
-  msg = parse_error(R"({"type": "Polygon", "coordinates": [[[0,0],[1,0],[0,0]]]})");
+  msg = geojson_error(R"({"type": "Polygon", "coordinates": [[[0,0],[1,0],[0,0]]]})");
   EXPECT_EQ(msg, "bad.geojson: coordinates[0]: 2 distinct positions (a ring needs at least 3)");
-  msg = parse_error(R"({"type": "LineString", "coordinates": [[0, 0], [200, 0]]})");
+  msg = geojson_error(R"({"type": "LineString", "coordinates": [[0, 0], [200, 0]]})");
   EXPECT_NE(msg.find("coordinates[1]: longitude 200"), std::string::npos) << msg;
-  msg = parse_error(R"({"type": "LineString", "coordinates": [[0, 0], ["a", 0]]})");
+  msg = geojson_error(R"({"type": "LineString", "coordinates": [[0, 0], ["a", 0]]})");
   EXPECT_NE(msg.find("coordinates[1]: expected [lon, lat]"), std::string::npos) << msg;
-  msg = parse_error(R"({"type": "FeatureCollection"})");
+  msg = geojson_error(R"({"type": "FeatureCollection"})");
   EXPECT_NE(msg.find("features: a FeatureCollection needs a 'features' array"), std::string::npos) << msg;
-  msg = parse_error(
+  msg = geojson_error(
       R"({"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "Blob"}}]})");
   EXPECT_NE(msg.find("features[0].geometry.type: unknown GeoJSON geometry type \"Blob\""), std::string::npos)
       << msg;
-  msg = parse_error(R"({"type": "FeatureCollection", "features": [{"geometry": null}]})");
+  msg = geojson_error(R"({"type": "FeatureCollection", "features": [{"geometry": null}]})");
   EXPECT_NE(msg.find("features[0].type: missing"), std::string::npos) << msg;
-  msg = parse_error("[1, 2]");
+  msg = geojson_error("[1, 2]");
   EXPECT_NE(msg.find("expected a GeoJSON object"), std::string::npos) << msg;
 }
 
 TEST(GeoJsonImportTest, MalformedJsonNamesLineAndColumn) {
-  const std::string msg = parse_error("{\n  \"type\": \"Feature\",\n  \"geometry\": nul\n}");
+  const std::string msg = geojson_error("{\n  \"type\": \"Feature\",\n  \"geometry\": nul\n}");
   EXPECT_EQ(msg.rfind("bad.geojson:3:", 0), 0u) << msg;
   EXPECT_NE(msg.find("malformed JSON"), std::string::npos) << msg;
 }

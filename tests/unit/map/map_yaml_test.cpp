@@ -23,7 +23,7 @@ class MapYamlTest : public ::testing::Test {
 };
 
 // The message of parsing `text` as "bad.yaml"; fails the test if it parsed.
-std::string parse_error(const std::string& text) {
+std::string map_yaml_error(const std::string& text) {
   Result<LineMap> map = parse_map_yaml(text, "bad.yaml");
   EXPECT_FALSE(map.ok()) << "parsed:\n" << text;
   return map.ok() ? std::string() : map.error().message;
@@ -141,68 +141,68 @@ TEST_F(MapYamlTest, DropsAndCountsDegenerateSegmentsAndRepeatedPoints) {
 }
 
 TEST_F(MapYamlTest, MalformedYamlNamesFileAndLine) {
-  const std::string msg = parse_error("lineloc_map: 1\nsegments: [[0, 0, 1, 1]\npolygons: []\n");
+  const std::string msg = map_yaml_error("lineloc_map: 1\nsegments: [[0, 0, 1, 1]\npolygons: []\n");
   EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << msg;
   EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << msg;
 }
 
 TEST_F(MapYamlTest, MissingOrUnknownVersion) {
-  std::string msg = parse_error("segments: []\n");
+  std::string msg = map_yaml_error("segments: []\n");
   EXPECT_NE(msg.find("bad.yaml:1:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("missing 'lineloc_map: 1'"), std::string::npos) << msg;
-  msg = parse_error("# comment\nlineloc_map: 2\n");
+  msg = map_yaml_error("# comment\nlineloc_map: 2\n");
   EXPECT_NE(msg.find("bad.yaml:2: lineloc_map: unsupported version 2"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: one\n");
+  msg = map_yaml_error("lineloc_map: one\n");
   EXPECT_NE(msg.find("bad.yaml:1: lineloc_map: version must be an integer"), std::string::npos) << msg;
-  msg = parse_error("- 1\n- 2\n");
+  msg = map_yaml_error("- 1\n- 2\n");
   EXPECT_NE(msg.find("expected a mapping"), std::string::npos) << msg;
 }
 
 TEST_F(MapYamlTest, UnknownKeysAreErrors) {
-  std::string msg = parse_error("lineloc_map: 1\nsegmnts: []\n");
+  std::string msg = map_yaml_error("lineloc_map: 1\nsegmnts: []\n");
   EXPECT_NE(msg.find("bad.yaml:2: unknown top-level key 'segmnts'"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\npolygons:\n  - {points: [[0,0],[1,0],[1,1]], hieght: 3}\n");
+  msg = map_yaml_error("lineloc_map: 1\npolygons:\n  - {points: [[0,0],[1,0],[1,1]], hieght: 3}\n");
   EXPECT_NE(msg.find("bad.yaml:3: polygons[0]: unknown key 'hieght'"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\norigin: {lat: 1, lon: 2, alt: 3}\n");
+  msg = map_yaml_error("lineloc_map: 1\norigin: {lat: 1, lon: 2, alt: 3}\n");
   EXPECT_NE(msg.find("origin: unknown key 'alt'"), std::string::npos) << msg;
 }
 
 TEST_F(MapYamlTest, NonFiniteAndNonNumericCoordinates) {
-  std::string msg = parse_error("lineloc_map: 1\nsegments:\n  - [0, 0, 1, 1]\n  - [0, .nan, 1, 1]\n");
+  std::string msg = map_yaml_error("lineloc_map: 1\nsegments:\n  - [0, 0, 1, 1]\n  - [0, .nan, 1, 1]\n");
   EXPECT_NE(msg.find("bad.yaml:4: segments[1]: '.nan' is not a finite number"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\nsegments: [[0, 0, .inf, 1]]\n");
+  msg = map_yaml_error("lineloc_map: 1\nsegments: [[0, 0, .inf, 1]]\n");
   EXPECT_NE(msg.find("bad.yaml:2: segments[0]: '.inf' is not a finite number"), std::string::npos) << msg;
-  msg = parse_error(
+  msg = map_yaml_error(
       "lineloc_map: 1\npolygons:\n  - points:\n      - [0, 0]\n      - [abc, 0]\n      - [1, 1]\n");
   EXPECT_NE(msg.find("bad.yaml:5: polygons[0].points[1]: 'abc' is not a number"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\norigin: {lat: north, lon: 2}\n");
+  msg = map_yaml_error("lineloc_map: 1\norigin: {lat: north, lon: 2}\n");
   EXPECT_NE(msg.find("origin.lat: 'north' is not a number"), std::string::npos) << msg;
 }
 
 TEST_F(MapYamlTest, WrongArityAndShape) {
-  std::string msg = parse_error("lineloc_map: 1\nsegments: [[0, 0, 1]]\n");
+  std::string msg = map_yaml_error("lineloc_map: 1\nsegments: [[0, 0, 1]]\n");
   EXPECT_NE(msg.find("bad.yaml:2: segments[0]: expected [x1, y1, x2, y2], got 3 values"), std::string::npos)
       << msg;
-  msg = parse_error("lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0, 2], [1, 1]]}\n");
+  msg = map_yaml_error("lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0, 2], [1, 1]]}\n");
   EXPECT_NE(msg.find("bad.yaml:3: polygons[0].points[1]: expected [x, y], got 3 values"), std::string::npos)
       << msg;
-  msg = parse_error("lineloc_map: 1\npolygons: {points: []}\n");
+  msg = map_yaml_error("lineloc_map: 1\npolygons: {points: []}\n");
   EXPECT_NE(msg.find("bad.yaml:2: polygons: expected a sequence"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\npolygons:\n  - {height: 3}\n");
+  msg = map_yaml_error("lineloc_map: 1\npolygons:\n  - {height: 3}\n");
   EXPECT_NE(msg.find("bad.yaml:3: polygons[0]: missing 'points'"), std::string::npos) << msg;
 }
 
 TEST_F(MapYamlTest, ShortRingAndNegativeHeight) {
-  std::string msg = parse_error(
+  std::string msg = map_yaml_error(
       "lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0]]}\n  - {points: [[0, 0], [1, 0], [1, 1]]}\n");
   EXPECT_NE(msg.find("bad.yaml:3: polygons[0].points: 2 distinct points (a ring needs at least 3)"),
             std::string::npos)
       << msg;
-  msg = parse_error("lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0], [0, 0]]}\n");
+  msg = map_yaml_error("lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0], [0, 0]]}\n");
   EXPECT_NE(msg.find("polygons[0].points: 2 distinct points"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0], [1, 1]], height: -4}\n");
+  msg = map_yaml_error("lineloc_map: 1\npolygons:\n  - {points: [[0, 0], [1, 0], [1, 1]], height: -4}\n");
   EXPECT_NE(msg.find("bad.yaml:3: polygons[0].height: negative height -4"), std::string::npos) << msg;
-  msg = parse_error("lineloc_map: 1\norigin: {lat: 95, lon: 0}\n");
+  msg = map_yaml_error("lineloc_map: 1\norigin: {lat: 95, lon: 0}\n");
   EXPECT_NE(msg.find("origin.lat: outside [-90, 90]"), std::string::npos) << msg;
 }
 

@@ -5,27 +5,14 @@
 #include "sim/route/route_planner.hpp"
 #include "sim/session/drive_run.hpp"
 #include "sim/world/block_map.hpp"
+#include "tests/unit/support/geometry_checks.hpp"
 
 namespace lineloc::sim {
 namespace {
 
-double distance_to_segment(const Vec2& p, const Segment& s) {
-  const Vec2 e = s.b - s.a;
-  const double t = std::clamp((p - s.a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-  return (s.a + t * e - p).norm();
-}
+using ::lineloc::testing::distance_to_segment;
 
-bool inside_ring(const Vec2& p, const std::vector<Vec2>& ring) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2 &a = ring[i], &b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      in = !in;
-    }
-  }
-  return in;
-}
+using ::lineloc::testing::inside_ring;
 
 struct Fixture {
   LineMap map = make_block_map({});

@@ -5,15 +5,12 @@
 #include <cmath>
 
 #include "sim/world/block_map.hpp"
+#include "tests/unit/support/geometry_checks.hpp"
 
 namespace lineloc::sim {
 namespace {
 
-double distance_to_segment(const Vec2& p, const Segment& s) {
-  const Vec2 e = s.b - s.a;
-  const double t = std::clamp((p - s.a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-  return (s.a + t * e - p).norm();
-}
+using ::lineloc::testing::distance_to_segment;
 
 struct Scene {
   World world;

@@ -5,11 +5,12 @@
 #include <thread>
 
 #include "tests/unit/support/allocation_counter.hpp"
+#include "tests/unit/support/clock.hpp"
 
 namespace lineloc::daemon {
 namespace {
 
-constexpr int64_t kSecond = 1'000'000'000;
+using ::lineloc::testing::kSecond;
 
 TEST(Heartbeats, AThreadIsStaleOnlyPastItsMaxAge) {
   Heartbeats heartbeats;
@@ -71,7 +72,7 @@ TEST(Heartbeats, BeatDoesNotAllocate) {
   auto camera = heartbeats.add("camera", kSecond, 0);
   ASSERT_TRUE(camera.ok());
   Heartbeat beat = *camera;
-  testing::AllocationScope scope;
+  ::lineloc::testing::AllocationScope scope;
   for (int64_t t = 0; t < 1000; ++t) beat.beat(t);
   scope.stop();
   EXPECT_EQ(scope.count(), 0u);

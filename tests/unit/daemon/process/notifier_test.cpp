@@ -25,7 +25,7 @@ TEST(Notifier, IsANoOpWithoutNotifySocket) {
 }
 
 TEST(Notifier, SendsEachAssignmentToTheServiceManager) {
-  testing::NotifySocket socket;
+  ::lineloc::testing::NotifySocket socket;
   ASSERT_TRUE(socket.ok());
   Notifier notifier;
   EXPECT_TRUE(notifier.enabled());
@@ -40,7 +40,7 @@ TEST(Notifier, SendsEachAssignmentToTheServiceManager) {
 }
 
 TEST(Notifier, StatusStaysOneLine) {
-  testing::NotifySocket socket;
+  ::lineloc::testing::NotifySocket socket;
   ASSERT_TRUE(socket.ok());
   Notifier notifier;
   ASSERT_TRUE(notifier.status("camera ok\nREADY=1\r\n").ok());

@@ -1,4 +1,5 @@
 #include "daemon/process/rate_limiter.hpp"
+#include "tests/unit/support/clock.hpp"
 
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>
@@ -9,7 +10,7 @@
 namespace lineloc::daemon {
 namespace {
 
-constexpr int64_t kSecond = 1'000'000'000;
+using ::lineloc::testing::kSecond;
 
 TEST(RateLimiter, LetsAKeyThroughOncePerIntervalAndCountsTheRest) {
   RateLimiter limiter(kSecond);

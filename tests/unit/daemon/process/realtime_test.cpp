@@ -13,8 +13,8 @@
 namespace lineloc::daemon {
 namespace {
 
-using testing::drop_capability_on_this_thread;
-using testing::on_new_thread;
+using ::lineloc::testing::drop_capability_on_this_thread;
+using ::lineloc::testing::on_new_thread;
 
 std::string thread_name() {
   char name[16] = {};

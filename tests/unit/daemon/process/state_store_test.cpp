@@ -10,12 +10,13 @@
 #include <sstream>
 
 #include "tests/unit/daemon/process/capabilities.hpp"
+#include "tests/unit/support/clock.hpp"
 
 namespace lineloc::daemon {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int64_t kSecond = 1'000'000'000;
+using ::lineloc::testing::kSecond;
 
 class StateDirectory : public ::testing::Test {
  protected:

@@ -6,11 +6,12 @@
 #include <vector>
 
 #include "tests/unit/daemon/process/notify_socket.hpp"
+#include "tests/unit/support/clock.hpp"
 
 namespace lineloc::daemon {
 namespace {
 
-constexpr int64_t kSecond = 1'000'000'000;
+using ::lineloc::testing::kSecond;
 using Messages = std::vector<std::string>;
 
 TEST(Supervisor, SendsTheKeepAliveAtHalfTheIntervalWhileEveryThreadBeats) {
