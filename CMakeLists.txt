@@ -13,6 +13,16 @@ include(GNUInstallDirs)  # the installed layout (cmake/install_rules.cmake) and 
 option(LINELOC_WERROR "Treat warnings as errors" OFF)
 set(LINELOC_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 option(LINELOC_BUILD_BENCH "Build Google Benchmark programs" ON)
+# Unity build: each target compiles its sources in batches of 8, so the heavy headers (OpenCV, Eigen,
+# libosmium, nlohmann-json, CLI11) are parsed and their templates instantiated once per batch, not once per
+# file: about a third of the compile time from clean, and CI builds the tree three times. Sources therefore
+# keep file-local names unique (tools/exit_codes.hpp, tests/unit/support/). Turn it off for a tight
+# edit-compile loop on one file.
+option(LINELOC_UNITY_BUILD "Compile each target's sources in batches of 8" ON)
+if(LINELOC_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
 # -Wshadow=local is GCC's spelling; clang (the fuzz build) has no local-only variant, so it gets -Wshadow.
@@ -26,6 +36,13 @@ if(LINELOC_SANITIZE)
 endif()
 if(CMAKE_BUILD_TYPE MATCHES "Rel")
   add_compile_options(-O2)
+endif()
+# Debug information in the optimized builds: line tables and function names (-g1) are what a backtrace, perf
+# and a sanitizer report need, and cost a third less compile time than full -g (measured on estimate.cpp,
+# suite_command.cpp and osm_import.cpp). -DLINELOC_DEBUG_INFO=2 gives gdb the local variables too.
+set(LINELOC_DEBUG_INFO "1" CACHE STRING "Debug information level (-gN) of the RelWithDebInfo build")
+if(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
+  add_compile_options(-g${LINELOC_DEBUG_INFO})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
