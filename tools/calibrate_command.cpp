@@ -15,21 +15,17 @@
 
 #include "core/calib/image_pairing.hpp"
 #include "core/calib/stereo_calibration.hpp"
+#include "core/common/size_text.hpp"
 #include "tools/commands.hpp"
 #include "tools/exit_codes.hpp"
 #include "tools/progress_bar.hpp"
+#include "tools/text_format.hpp"
 
 namespace lineloc::tools {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -55,7 +51,7 @@ Result<std::vector<fs::path>> expand(const std::string& option, const std::strin
   return files;
 }
 
-Result<cv::Mat> read_image(const fs::path& path) {
+Result<cv::Mat> read_board_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return Error{path.string() + ": no such file"};
   cv::Mat image;
@@ -68,7 +64,6 @@ Result<cv::Mat> read_image(const fs::path& path) {
   return image;
 }
 
-std::string size_text(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 std::string pair_name(const calib::ImagePair& p) {
   return p.left.filename().string() + " + " + p.right.filename().string();
 }
@@ -102,9 +97,9 @@ Result<Detected> detect_all(const std::vector<calib::ImagePair>& pairs, const ca
   ProgressBar bar("lineloc calibrate: corners");
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     bar.update(static_cast<int>(i), static_cast<int>(pairs.size()), pairs[i].left.filename().string());
-    Result<cv::Mat> left = read_image(pairs[i].left);
+    Result<cv::Mat> left = read_board_image(pairs[i].left);
     if (!left) return left.error();
-    Result<cv::Mat> right = read_image(pairs[i].right);
+    Result<cv::Mat> right = read_board_image(pairs[i].right);
     if (!right) return right.error();
     if (left->size() != right->size()) {
       return Error{pairs[i].left.string() + " is " + size_text(left->size()) + " but " +
@@ -119,8 +114,9 @@ Result<Detected> detect_all(const std::vector<calib::ImagePair>& pairs, const ca
   return d;
 }
 
-void print_report(const calib::StereoCalibration& c, const std::vector<calib::PairDetection>& detections,
-                  const calib::CalibrationOptions& o) {
+void print_calibration_report(const calib::StereoCalibration& c,
+                              const std::vector<calib::PairDetection>& detections,
+                              const calib::CalibrationOptions& o) {
   const CameraDescription& cam = c.camera;
   std::cout << "RMS reprojection error: " << fixed(c.rms, 4) << " px over " << c.used_views << " views ("
             << (o.refine_intrinsics ? "intrinsics refined jointly" : "intrinsics fixed") << "; "
@@ -169,7 +165,7 @@ Status write_pictures(const fs::path& dir, const std::vector<calib::ImagePair>& 
     } else {
       caption += "corners found";
     }
-    Result<cv::Mat> left = read_image(pairs[i].left), right = read_image(pairs[i].right);
+    Result<cv::Mat> left = read_board_image(pairs[i].left), right = read_board_image(pairs[i].right);
     if (!left) return left.error();
     if (!right) return right.error();
     const fs::path out = dir / (pairs[i].left.stem().string() + "_corners.png");
@@ -231,7 +227,7 @@ int run_calibrate(const CalibrateArgs& args) {
   std::cout << "calibrated in " << fixed(seconds_since(calib_started), 2) << " s, " << c->rounds
             << (c->rounds == 1 ? " round" : " rounds") << ", image size " << size_text(detected->image_size)
             << "\n";
-  print_report(*c, detected->detections, o);
+  print_calibration_report(*c, detected->detections, o);
   if (!args.show_corners.empty()) {
     if (Status s = write_pictures(args.show_corners, pairing->pairs, detected->detections, &*c, o); !s)
       return fail("lineloc calibrate", kRuntimeFailure, s.error().message);

@@ -43,7 +43,7 @@ Status print_timing(const BuildingClassifier& classifier, const cv::Mat& image, 
   return ok_status();
 }
 
-Status write_png(const std::string& path, const cv::Mat& image) {
+Status write_mask_png(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> png;
   try {
     if (!cv::imencode(".png", image, png)) return Error{path + ": PNG encoding failed"};
@@ -102,12 +102,13 @@ int run_classify(const ClassifyArgs& args) {
     for (int x = 0; x < mask.cols; ++x)
       mask.at<uchar>(y, x) = probability.at<float>(y / w, x / w) >= classifier->threshold() ? 255 : 0;
   }
-  if (Status s = write_png(args.out, mask); !s) {
+  if (Status s = write_mask_png(args.out, mask); !s) {
     std::cerr << "lineloc: " << s.error().message << "\n";
     return 1;
   }
   if (!args.overlay.empty()) {
-    if (Status s = write_png(args.overlay, draw_overlay(*image, probability, w, classifier->threshold()));
+    if (Status s =
+            write_mask_png(args.overlay, draw_overlay(*image, probability, w, classifier->threshold()));
         !s) {
       std::cerr << "lineloc: " << s.error().message << "\n";
       return 1;

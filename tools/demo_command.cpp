@@ -31,7 +31,7 @@ struct DemoArgs {
   LocalizerFlags flags;
 };
 
-int run(const DemoArgs& args) {
+int run_demo(const DemoArgs& args) {
   const std::filesystem::path map_path =
       args.map.empty() ? default_map_path() : std::filesystem::path(args.map);
   auto world_map = load_map(map_path);
@@ -122,7 +122,7 @@ void register_demo_command(CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_flag("--global", args->global, "no initial pose: global localization");
   args->flags.add_to(*cmd);
-  cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
+  cmd->callback([args, &ctx] { ctx.exit_code = run_demo(*args); });
 }
 
 }  // namespace lineloc::tools

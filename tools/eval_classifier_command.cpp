@@ -31,7 +31,8 @@ std::string class_name(const EvalClassifierArgs& args, int cls) {
   return std::to_string(cls);
 }
 
-nlohmann::json to_json(const ClassifierEvaluation& e, const EvalClassifierArgs& args, float threshold) {
+nlohmann::json classifier_eval_json(const ClassifierEvaluation& e, const EvalClassifierArgs& args,
+                                    float threshold) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& [cls, c] : e.confusion.by_class) {
     rows.push_back({{"class", cls},
@@ -48,7 +49,7 @@ nlohmann::json to_json(const ClassifierEvaluation& e, const EvalClassifierArgs& 
           {"confusion", rows}};
 }
 
-void print_table(const ClassifierEvaluation& e, const EvalClassifierArgs& args, float threshold) {
+void print_confusion_table(const ClassifierEvaluation& e, const EvalClassifierArgs& args, float threshold) {
   std::printf("%-16s %10s %10s %8s\n", "true class", "building", "not", "called%");
   for (const auto& [cls, c] : e.confusion.by_class) {
     std::printf("%-16s %10.0f %10.0f %7.1f%%\n", class_name(args, cls).c_str(), c.building, c.not_building,
@@ -84,9 +85,9 @@ int run_eval_classifier(const EvalClassifierArgs& args) {
     return 2;
   }
   if (args.json)
-    std::cout << to_json(*e, args, classifier->threshold()).dump() << "\n";
+    std::cout << classifier_eval_json(*e, args, classifier->threshold()).dump() << "\n";
   else
-    print_table(*e, args, classifier->threshold());
+    print_confusion_table(*e, args, classifier->threshold());
   return 0;
 }
 

@@ -24,7 +24,7 @@ struct EvalArgs {
   TrajectoryEvalOptions options;
 };
 
-nlohmann::json to_json(const TrajectoryEvalResult& r, const EvalArgs& args) {
+nlohmann::json trajectory_eval_json(const TrajectoryEvalResult& r, const EvalArgs& args) {
   // nlohmann writes NaN (a figure over no scans) as null.
   nlohmann::json j = {
       {"n_scans", r.per_scan.size()},
@@ -62,7 +62,7 @@ std::string figure(double v, const char* unit, int decimals) {
 
 std::string scan_index(int i) { return i < 0 ? "never" : "scan " + std::to_string(i); }
 
-void print_table(const TrajectoryEvalResult& r, const EvalArgs& args) {
+void print_eval_table(const TrajectoryEvalResult& r, const EvalArgs& args) {
   const TrajectoryEvalOptions& o = args.options;
   char pos[32], yaw[32];
   std::snprintf(pos, sizeof(pos), "%g m", o.converged_position_m);
@@ -106,9 +106,9 @@ int run_eval(const EvalArgs& args) {
     return 2;
   }
   if (args.json) {
-    std::cout << to_json(*result, args).dump() << "\n";
+    std::cout << trajectory_eval_json(*result, args).dump() << "\n";
   } else {
-    print_table(*result, args);
+    print_eval_table(*result, args);
   }
   if (!args.plot.empty()) {
     if (Status s = write_trajectory_plot(args.plot, *gt, *result, args.options); !s) {

@@ -14,15 +14,10 @@
 #include "tools/commands.hpp"
 #include "tools/exit_codes.hpp"
 #include "tools/render/map_render.hpp"
+#include "tools/text_format.hpp"
 
 namespace lineloc::tools {
 namespace {
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 // "a,b,c" -> numbers; nullopt unless exactly `count` finite numbers.
 std::optional<std::vector<double>> parse_numbers(const std::string& text, std::size_t count) {

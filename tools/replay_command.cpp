@@ -28,7 +28,7 @@ struct ReplayArgs {
   LocalizerFlags flags;
 };
 
-int run(const ReplayArgs& args) {
+int run_replay(const ReplayArgs& args) {
   auto session = load_session(args.session);
   if (!session.ok()) {
     std::cerr << "lineloc: " << session.error().message << "\n";
@@ -177,7 +177,7 @@ void register_replay_command(CLI::App& app, CommandContext& ctx) {
                 "print one line per scan (filter state, error when ground truth exists)");
   args->image.add_to(*cmd);
   args->flags.add_to(*cmd);
-  cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
+  cmd->callback([args, &ctx] { ctx.exit_code = run_replay(*args); });
 }
 
 }  // namespace lineloc::tools

@@ -19,15 +19,10 @@
 #include "tools/default_paths.hpp"
 #include "tools/exit_codes.hpp"
 #include "tools/progress_bar.hpp"
+#include "tools/text_format.hpp"
 
 namespace lineloc::tools {
 namespace {
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 struct SimArgs {
   std::string map;

@@ -1,4 +1,5 @@
 #include "tools/stereo_image_io.hpp"
+#include "core/common/size_text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,10 +8,6 @@
 #include <system_error>
 
 namespace lineloc::tools {
-
-namespace {
-std::string size_text(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
-}  // namespace
 
 Result<cv::Mat> read_image(const std::filesystem::path& path) {
   std::error_code ec;
@@ -25,8 +22,8 @@ Result<cv::Mat> read_image(const std::filesystem::path& path) {
 Status check_pair(const std::string& left_name, const cv::Mat& left, const std::string& right_name,
                   const cv::Mat& right) {
   if (left.size() != right.size()) {
-    return Error{left_name + " is " + size_text(left) + " but " + right_name + " is " + size_text(right) +
-                 ": a stereo pair must be of one size"};
+    return Error{left_name + " is " + size_text(left.size()) + " but " + right_name + " is " +
+                 size_text(right.size()) + ": a stereo pair must be of one size"};
   }
   if (left.type() != right.type()) {
     return Error{left_name + " and " + right_name + " differ in channels (one grey, one colour)"};

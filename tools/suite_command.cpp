@@ -97,7 +97,7 @@ Result<SessionFigures> run_one(const std::string& dir, const SuiteArgs& args,
   return f;
 }
 
-int run(const SuiteArgs& args) {
+int run_suite(const SuiteArgs& args) {
   auto options = localizer_options(args.flags);
   if (!options.ok()) {
     std::cerr << "lineloc: " << options.error().message << "\n";
@@ -189,7 +189,7 @@ void register_suite_command(CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   args->flags.add_to(*cmd);
   args->image.add_to(*cmd);
-  cmd->callback([args, &ctx] { ctx.exit_code = run(*args); });
+  cmd->callback([args, &ctx] { ctx.exit_code = run_suite(*args); });
 }
 
 }  // namespace lineloc::tools

@@ -21,7 +21,7 @@ struct TrainClassifierArgs {
   ClassifierTrainingOptions options;
 };
 
-void print_report(const CrossValidationReport& r, const ClassifierTrainingOptions& o) {
+void print_training_report(const CrossValidationReport& r, const ClassifierTrainingOptions& o) {
   std::printf("windows: %d labelled, %d used for training, %d support vectors\n", r.available_windows,
               r.windows, r.support_vectors);
   std::printf("%d-fold cross-validation (folds by image), at threshold %.2f:\n", r.folds, r.threshold);
@@ -61,7 +61,7 @@ int run_train(const TrainClassifierArgs& args) {
     std::cerr << "lineloc: " << trained.error().message << "\n";
     return 2;
   }
-  print_report(trained->report, options);
+  print_training_report(trained->report, options);
   if (Status s = trained->classifier.save(args.out); !s) {
     std::cerr << "lineloc: " << s.error().message << "\n";
     return 1;

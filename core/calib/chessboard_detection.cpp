@@ -1,4 +1,5 @@
 #include "core/calib/chessboard_detection.hpp"
+#include "core/common/size_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,8 +32,6 @@ double smallest_spacing(const std::vector<cv::Point2f>& corners, cv::Size board)
   }
   return best;
 }
-
-std::string size_text(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
 cv::Mat to_bgr(const cv::Mat& image) {
   cv::Mat bgr;

@@ -14,7 +14,7 @@ std::string px(double v) {
   return buf;
 }
 
-std::string number(double v) {
+std::string format_g(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
@@ -79,7 +79,7 @@ double median(std::vector<double> v) {
   return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
-CameraDescription describe(const Fit& f, cv::Size image_size) {
+CameraDescription describe_calibration(const Fit& f, cv::Size image_size) {
   CameraDescription c;
   c.image_size = image_size;
   c.K1 = cv::Matx33d(f.K1);
@@ -141,7 +141,7 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<CalibrationView>& v
     const bool done = keep.size() == used.size() || round >= options.max_rejection_rounds ||
                       keep.size() < static_cast<std::size_t>(options.min_views);
     if (done) {
-      out.camera = describe(*f, image_size);
+      out.camera = describe_calibration(*f, image_size);
       out.rms = f->stereo_rms;
       out.left_rms = f->left_rms;
       out.right_rms = f->right_rms;
@@ -154,7 +154,7 @@ Result<StereoCalibration> calibrate_stereo(const std::vector<CalibrationView>& v
       if (r.rms_px <= limit) continue;
       r.used = false;
       const bool floor = limit > options.outlier_factor * med;
-      r.rejection = "reprojection error " + px(r.rms_px) + " above " + number(options.outlier_factor) +
+      r.rejection = "reprojection error " + px(r.rms_px) + " above " + format_g(options.outlier_factor) +
                     " x the median " + px(med) +
                     (floor ? " and the floor " + px(options.outlier_floor_px) : "") + " (round " +
                     std::to_string(round + 1) + ")";

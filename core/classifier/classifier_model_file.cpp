@@ -25,7 +25,7 @@ void write_vector(cv::FileStorage& fs, const char* key, const std::vector<T>& v)
 }
 
 // Reads a required key; a missing or mistyped one is a clear error rather than OpenCV's default value.
-Result<double> number(const cv::FileNode& parent, const char* key) {
+Result<double> read_number(const cv::FileNode& parent, const char* key) {
   const cv::FileNode n = parent[key];
   if (n.empty() || (!n.isReal() && !n.isInt()))
     return Error{std::string("missing or non-numeric '") + key + "'"};
@@ -61,13 +61,13 @@ Result<ClassifierModel> parse_model(const cv::FileStorage& fs) {
   for (auto [key, target] : {std::pair{"window", &m.features.window},
                              {"hough_angles", &m.features.hough_angles},
                              {"lbp_threshold", &m.features.lbp_threshold}}) {
-    auto v = number(root, key);
+    auto v = read_number(root, key);
     if (!v) return v.error();
     *target = static_cast<int>(*v);
   }
   for (auto [key, target] :
        {std::pair{"canny_low", &m.features.canny_low}, {"canny_high", &m.features.canny_high}}) {
-    auto v = number(root, key);
+    auto v = read_number(root, key);
     if (!v) return v.error();
     *target = *v;
   }
@@ -81,7 +81,7 @@ Result<ClassifierModel> parse_model(const cv::FileStorage& fs) {
   m.scaling = FeatureScaling{std::move(*offset), std::move(*scale)};
   const cv::FileNode platt = root["platt"];
   if (!platt.isMap()) return Error{"missing 'platt'"};
-  auto a = number(platt, "a"), b = number(platt, "b"), threshold = number(root, "threshold");
+  auto a = read_number(platt, "a"), b = read_number(platt, "b"), threshold = read_number(root, "threshold");
   if (!a || !b) return Error{"platt: " + (a ? b : a).error().message};
   if (!threshold) return threshold.error();
   m.platt = PlattSigmoid{*a, *b};

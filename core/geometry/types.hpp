@@ -15,6 +15,9 @@ struct Segment {
   double length() const { return (b - a).norm(); }
 };
 
+// The z component of u x w: > 0 when w turns left from u.
+inline double cross(const Vec2& u, const Vec2& w) { return u.x() * w.y() - u.y() * w.x(); }
+
 struct Box2 {
   Vec2 min{Vec2::Constant(std::numeric_limits<double>::infinity())};
   Vec2 max{Vec2::Constant(-std::numeric_limits<double>::infinity())};

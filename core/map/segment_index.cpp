@@ -10,8 +10,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double cross(const Vec2& u, const Vec2& w) { return u.x() * w.y() - u.y() * w.x(); }
-
 bool boxes_overlap(const Box2& u, const Box2& w) {
   return u.min.x() <= w.max.x() && w.min.x() <= u.max.x() && u.min.y() <= w.max.y() && w.min.y() <= u.max.y();
 }
@@ -65,7 +63,7 @@ Box2 square_around(const Vec2& p, double r) {
   return b;
 }
 
-bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+bool finite_point(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 }  // namespace
 
@@ -80,7 +78,7 @@ Result<SegmentIndex> SegmentIndex::build(std::vector<Segment> segments, const Se
   std::vector<Box2> boxes;
   boxes.reserve(segments.size());
   for (std::size_t i = 0; i < segments.size(); ++i) {
-    if (!finite(segments[i].a) || !finite(segments[i].b))
+    if (!finite_point(segments[i].a) || !finite_point(segments[i].b))
       return Error{"segment index: segment " + std::to_string(i) + " has a non-finite coordinate"};
     boxes.push_back(box_of(segments[i]));
     extent.extend(boxes.back());
@@ -209,7 +207,8 @@ void SegmentIndex::segments_near(const Vec2& p, double radius, std::vector<Index
 
 std::optional<RayHit> SegmentIndex::first_hit(const Vec2& origin, const Vec2& direction,
                                               double max_range) const {
-  if (segments_.empty() || !finite(origin) || !finite(direction) || !(max_range >= 0)) return std::nullopt;
+  if (segments_.empty() || !finite_point(origin) || !finite_point(direction) || !(max_range >= 0))
+    return std::nullopt;
   const double norm = direction.norm();
   if (norm == 0) return std::nullopt;
   const Vec2 d = direction / norm;

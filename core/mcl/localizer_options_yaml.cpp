@@ -14,12 +14,12 @@ namespace {
 using Target = std::variant<double*, int*, bool*, SensorModel*>;
 using Table = std::map<std::string, Target>;
 
-std::string where(const std::string& source, const YAML::Node& n) {
+std::string option_where(const std::string& source, const YAML::Node& n) {
   return source + ":" + std::to_string(n.Mark().line + 1);
 }
 
 Status read_scalar(const YAML::Node& n, const Target& t, const std::string& path, const std::string& source) {
-  if (!n.IsScalar()) return Error{where(source, n) + ": " + path + ": expected a scalar value"};
+  if (!n.IsScalar()) return Error{option_where(source, n) + ": " + path + ": expected a scalar value"};
   try {
     if (auto* d = std::get_if<double*>(&t)) {
       **d = n.as<double>();
@@ -34,12 +34,12 @@ Status read_scalar(const YAML::Node& n, const Target& t, const std::string& path
       } else if (v == "paper") {
         **m = SensorModel::kPaper;
       } else {
-        return Error{where(source, n) + ": " + path + ": unknown sensor model '" + v +
+        return Error{option_where(source, n) + ": " + path + ": unknown sensor model '" + v +
                      "' (expected likelihood_field or paper)"};
       }
     }
   } catch (const YAML::Exception&) {
-    return Error{where(source, n) + ": " + path + ": '" + n.Scalar() + "' is not a valid value"};
+    return Error{option_where(source, n) + ": " + path + ": '" + n.Scalar() + "' is not a valid value"};
   }
   return ok_status();
 }
@@ -51,7 +51,7 @@ std::string relative(const std::string& key_path) { return key_path.substr(kRoot
 
 Status read_section(const YAML::Node& node, const Table& table, const std::map<std::string, Table>& sections,
                     const std::string& path, const std::string& source) {
-  if (!node.IsMap()) return Error{where(source, node) + ": " + path + ": expected a mapping"};
+  if (!node.IsMap()) return Error{option_where(source, node) + ": " + path + ": expected a mapping"};
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const std::string key_path = path + "." + key;
@@ -61,7 +61,7 @@ Status read_section(const YAML::Node& node, const Table& table, const std::map<s
       // Sections nest by their dotted path ("samples.shape" is the "shape" mapping inside "samples").
       if (Status s = read_section(kv.second, sit->second, sections, key_path, source); !s.ok()) return s;
     } else {
-      return Error{where(source, kv.first) + ": " + key_path + ": unknown key"};
+      return Error{option_where(source, kv.first) + ": " + key_path + ": unknown key"};
     }
   }
   return ok_status();

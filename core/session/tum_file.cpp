@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kTumColumns = 8;
 
-std::string where(const std::filesystem::path& path, int line) {
+std::string tum_where(const std::filesystem::path& path, int line) {
   return path.string() + ":" + std::to_string(line) + ": ";
 }
 
@@ -64,19 +64,19 @@ Result<std::vector<StampedPose>> read_tum(const std::filesystem::path& path) {
     for (std::string tok; fields >> tok;) tokens.push_back(tok);
     if (tokens.empty()) continue;
     if (tokens.size() != kTumColumns) {
-      return Error{where(path, line_no) + "expected 8 columns (t x y z qx qy qz qw), found " +
+      return Error{tum_where(path, line_no) + "expected 8 columns (t x y z qx qy qz qw), found " +
                    std::to_string(tokens.size())};
     }
     double v[kTumColumns];
     for (int i = 0; i < kTumColumns; ++i) {
       auto parsed = parse_column(tokens[i], kNames[i]);
-      if (!parsed) return Error{where(path, line_no) + parsed.error().message};
+      if (!parsed) return Error{tum_where(path, line_no) + parsed.error().message};
       v[i] = *parsed;
     }
     const double qnorm = std::sqrt(v[4] * v[4] + v[5] * v[5] + v[6] * v[6] + v[7] * v[7]);
-    if (qnorm < 1e-9) return Error{where(path, line_no) + "quaternion has zero length"};
+    if (qnorm < 1e-9) return Error{tum_where(path, line_no) + "quaternion has zero length"};
     if (!poses.empty() && v[0] < poses.back().t) {
-      return Error{where(path, line_no) + "time goes backwards (" + exact_fixed(v[0]) + " after " +
+      return Error{tum_where(path, line_no) + "time goes backwards (" + exact_fixed(v[0]) + " after " +
                    exact_fixed(poses.back().t) + ")"};
     }
     poses.push_back({v[0], Pose2{v[1], v[2], quaternion_yaw(v[4], v[5], v[6], v[7])}});

@@ -1,4 +1,5 @@
 #include "core/stereo/disparity_matcher.hpp"
+#include "core/common/size_text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -25,8 +26,6 @@ int opencv_mode(SgbmMode mode) {
   }
   return cv::StereoSGBM::MODE_SGBM_3WAY;
 }
-
-std::string size_text(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
 }  // namespace
 

@@ -9,15 +9,16 @@ namespace lineloc {
 
 namespace {
 
-using Target = std::variant<double*, int*, bool*, SgbmMode*>;
-using Table = std::map<std::string, Target>;
+using StereoTarget = std::variant<double*, int*, bool*, SgbmMode*>;
+using StereoTable = std::map<std::string, StereoTarget>;
 
-std::string where(const std::string& source, const YAML::Node& n) {
+std::string stereo_where(const std::string& source, const YAML::Node& n) {
   return source + ":" + std::to_string(n.Mark().line + 1);
 }
 
-Status read_scalar(const YAML::Node& n, const Target& t, const std::string& path, const std::string& source) {
-  if (!n.IsScalar()) return Error{where(source, n) + ": " + path + ": expected a scalar value"};
+Status read_stereo_scalar(const YAML::Node& n, const StereoTarget& t, const std::string& path,
+                          const std::string& source) {
+  if (!n.IsScalar()) return Error{stereo_where(source, n) + ": " + path + ": expected a scalar value"};
   try {
     if (auto* d = std::get_if<double*>(&t)) {
       **d = n.as<double>();
@@ -28,29 +29,30 @@ Status read_scalar(const YAML::Node& n, const Target& t, const std::string& path
     } else if (auto* m = std::get_if<SgbmMode*>(&t)) {
       const auto mode = parse_sgbm_mode(n.as<std::string>());
       if (!mode) {
-        return Error{where(source, n) + ": " + path + ": unknown mode '" + n.Scalar() +
+        return Error{stereo_where(source, n) + ": " + path + ": unknown mode '" + n.Scalar() +
                      "' (expected sgbm, sgbm_3way, hh or hh4)"};
       }
       **m = *mode;
     }
   } catch (const YAML::Exception&) {
-    return Error{where(source, n) + ": " + path + ": '" + n.Scalar() + "' is not a valid value"};
+    return Error{stereo_where(source, n) + ": " + path + ": '" + n.Scalar() + "' is not a valid value"};
   }
   return ok_status();
 }
 
-Status read_table(const YAML::Node& node, const Table& table, const std::map<std::string, Table>& sections,
-                  const std::string& path, const std::string& source) {
-  if (!node.IsMap()) return Error{where(source, node) + ": " + path + ": expected a mapping"};
+Status read_table(const YAML::Node& node, const StereoTable& table,
+                  const std::map<std::string, StereoTable>& sections, const std::string& path,
+                  const std::string& source) {
+  if (!node.IsMap()) return Error{stereo_where(source, node) + ": " + path + ": expected a mapping"};
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const std::string key_path = path + "." + key;
     if (auto it = table.find(key); it != table.end()) {
-      if (Status s = read_scalar(kv.second, it->second, key_path, source); !s.ok()) return s;
+      if (Status s = read_stereo_scalar(kv.second, it->second, key_path, source); !s.ok()) return s;
     } else if (auto sit = sections.find(key); sit != sections.end()) {
       if (Status s = read_table(kv.second, sit->second, {}, key_path, source); !s.ok()) return s;
     } else {
-      return Error{where(source, kv.first) + ": " + key_path + ": unknown key"};
+      return Error{stereo_where(source, kv.first) + ": " + key_path + ": unknown key"};
     }
   }
   return ok_status();
@@ -63,8 +65,8 @@ Result<StereoOptions> stereo_options_from_yaml(const YAML::Node& node, const std
   if (!node || node.IsNull()) return o;
   DisparityOptions& d = o.disparity;
   ReprojectionOptions& r = o.reprojection;
-  const Table top{{"scale", &o.scale}};
-  const std::map<std::string, Table> sections{
+  const StereoTable top{{"scale", &o.scale}};
+  const std::map<std::string, StereoTable> sections{
       {"disparity",
        {{"mode", &d.mode},
         {"min_disparity", &d.min_disparity},

@@ -1,4 +1,5 @@
 #include "core/stereo/stereo_rectifier.hpp"
+#include "core/common/size_text.hpp"
 
 #include <cmath>
 #include <opencv2/calib3d.hpp>
@@ -8,8 +9,6 @@
 namespace lineloc {
 
 namespace {
-
-std::string size_text(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
 // Intrinsics for images `scale` times the calibrated size. Pixel centres sit at integer coordinates, so a
 // half-size pixel i covers full-size pixels 2i and 2i+1 with its centre at 2i + 0.5: c' = (c + 0.5) s - 0.5.
@@ -23,7 +22,7 @@ cv::Matx33d scaled(const cv::Matx33d& K, double scale) {
   return k;
 }
 
-bool finite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
+bool finite_matrix(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
 
 }  // namespace
 
@@ -63,7 +62,8 @@ Result<StereoRectifier> StereoRectifier::create(const CameraDescription& camera,
   try {
     cv::stereoRectify(K1, camera.D1, K2, camera.D2, input, cv::Mat(camera.R), cv::Mat(camera.T), R1, R2, P1,
                       P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, input);
-    if (!finite(R1) || !finite(R2) || !finite(P1) || !finite(P2) || P1.at<double>(0, 0) <= 0) {
+    if (!finite_matrix(R1) || !finite_matrix(R2) || !finite_matrix(P1) || !finite_matrix(P2) ||
+        P1.at<double>(0, 0) <= 0) {
       return Error{
           "stereo rectifier: cv::stereoRectify returned a degenerate rectification (check K, D, R, T)"};
     }

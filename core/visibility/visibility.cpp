@@ -62,8 +62,6 @@ namespace {
 
 using Impl = VisibilityWorkspace::Impl;
 
-double cross(const Vec2& u, const Vec2& w) { return u.x() * w.y() - u.y() * w.x(); }
-
 // The parameter range [c0, c1] of s inside the closed disc (v, r); false when it is empty or a point.
 bool clip_to_disc(const Segment& s, const Vec2& v, double r, double& c0, double& c1) {
   const Vec2 a = s.a - v;

@@ -20,13 +20,13 @@ constexpr std::size_t kReadChunk = 64 * 1024;
 constexpr std::size_t kReadBudget = 256 * 1024;  // per client per wake-up, so one flood cannot starve others
 constexpr int kAcceptBudget = 64;
 
-std::string errno_text() { return std::strerror(errno); }
+std::string last_errno_text() { return std::strerror(errno); }
 
 Status add_to_epoll(int epoll, int fd, uint32_t events, uint64_t tag) {
   epoll_event ev{};
   ev.events = events;
   ev.data.u64 = tag;
-  if (::epoll_ctl(epoll, EPOLL_CTL_ADD, fd, &ev) != 0) return Error{"epoll_ctl: " + errno_text()};
+  if (::epoll_ctl(epoll, EPOLL_CTL_ADD, fd, &ev) != 0) return Error{"epoll_ctl: " + last_errno_text()};
   return ok_status();
 }
 
@@ -63,12 +63,12 @@ PoseServer::~PoseServer() {
 
 Status PoseServer::open_wakeups() {
   epoll_.reset(::epoll_create1(EPOLL_CLOEXEC));
-  if (!epoll_.valid()) return Error{"epoll_create1: " + errno_text()};
+  if (!epoll_.valid()) return Error{"epoll_create1: " + last_errno_text()};
   pose_wake_.reset(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC));
   stop_wake_.reset(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC));
   live_wake_.reset(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC));
   if (!pose_wake_.valid() || !stop_wake_.valid() || !live_wake_.valid())
-    return Error{"eventfd: " + errno_text()};
+    return Error{"eventfd: " + last_errno_text()};
   if (Status s = add_to_epoll(epoll_.get(), listen_.fd.get(), EPOLLIN, kListenTag); !s) return s;
   if (Status s = add_to_epoll(epoll_.get(), pose_wake_.get(), EPOLLIN, kPoseTag); !s) return s;
   if (Status s = add_to_epoll(epoll_.get(), live_wake_.get(), EPOLLIN, kLiveTag); !s) return s;
@@ -143,7 +143,7 @@ Status PoseServer::run() {
     const int n = ::epoll_wait(epoll_.get(), events, 64, static_cast<int>(std::max<int64_t>(wait, 0) + 1));
     if (n < 0) {
       if (errno == EINTR) continue;
-      return Error{"socket server: epoll_wait: " + errno_text()};
+      return Error{"socket server: epoll_wait: " + last_errno_text()};
     }
     // POSE first: a batch that also holds a live snapshot or client input never delays the fan-out.
     for (int i = 0; i < n; ++i) {

@@ -18,7 +18,7 @@ Status check_field(const char* name, const CounterField& f) {
 
 uint64_t width_mask(int bytes) { return (uint64_t{1} << (8 * bytes)) - 1; }
 
-int64_t read_field(const uint8_t* data, const CounterField& f) {
+int64_t extract_counter(const uint8_t* data, const CounterField& f) {
   uint64_t raw = 0;
   for (int i = 0; i < f.bytes; ++i) {
     const int byte = f.order == ByteOrder::kLittle ? f.offset + f.bytes - 1 - i : f.offset + i;
@@ -80,8 +80,8 @@ DecodeStatus decode_ticks(const CanFrameLayout& layout, const can_frame& frame, 
   const uint32_t mask = (frame.can_id & CAN_EFF_FLAG) != 0 ? (CAN_EFF_FLAG | CAN_EFF_MASK) : CAN_SFF_MASK;
   if ((frame.can_id & mask) != layout.frame_id) return DecodeStatus::kWrongId;
   if (frame.len < required_dlc(layout) || frame.len > CAN_MAX_DLEN) return DecodeStatus::kShortFrame;
-  out.left = read_field(frame.data, layout.left);
-  out.right = read_field(frame.data, layout.right);
+  out.left = extract_counter(frame.data, layout.left);
+  out.right = extract_counter(frame.data, layout.right);
   return DecodeStatus::kOk;
 }
 

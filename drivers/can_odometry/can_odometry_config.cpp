@@ -96,7 +96,7 @@ class Reader {
   std::string error_;
 };
 
-void read_field(Reader& r, const YAML::Node& can, const char* wheel, CounterField& f) {
+void read_counter_field(Reader& r, const YAML::Node& can, const char* wheel, CounterField& f) {
   const std::string path = std::string("odometry.can.") + wheel;
   const YAML::Node n = can[wheel];
   if (!n) return;
@@ -148,8 +148,8 @@ Result<CanOdometryConfig> parse_section(const YAML::Node& root, const std::strin
     r.integer(can, "odometry.can", "frame_id", id);
     if (id < 0 || id > 0xFFFFFFFFLL) r.fail(can["frame_id"], "odometry.can.frame_id", "out of range");
     c.layout.frame_id = static_cast<uint32_t>(id);
-    read_field(r, can, "left", c.layout.left);
-    read_field(r, can, "right", c.layout.right);
+    read_counter_field(r, can, "left", c.layout.left);
+    read_counter_field(r, can, "right", c.layout.right);
   }
   if (const YAML::Node tpm = odo["ticks_per_metre"]) {
     if (r.map(tpm, "odometry.ticks_per_metre", {"left", "right"})) {

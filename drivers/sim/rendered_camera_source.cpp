@@ -1,4 +1,5 @@
 #include "drivers/sim/rendered_camera_source.hpp"
+#include "drivers/sim/sleep_until.hpp"
 
 #include <time.h>
 
@@ -7,26 +8,22 @@
 namespace lineloc::drivers::sim {
 namespace {
 
-constexpr const char* kWhere = "sim-render camera";
-
-void sleep_until(int64_t t_ns) {
-  timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
+constexpr const char* kRenderedCameraWhere = "sim-render camera";
 
 }  // namespace
 
 Status check_rendered_camera_options(const RenderedCameraOptions& o) {
-  if (!o.world) return Error{std::string(kWhere) + ": no world to render"};
+  if (!o.world) return Error{std::string(kRenderedCameraWhere) + ": no world to render"};
   if (!o.true_pose || !o.true_head) {
-    return Error{std::string(kWhere) + ": the true-pose and true-head callbacks are both required"};
+    return Error{std::string(kRenderedCameraWhere) +
+                 ": the true-pose and true-head callbacks are both required"};
   }
-  if (o.frames_per_light < 1) return Error{std::string(kWhere) + ": frames_per_light must be >= 1"};
+  if (o.frames_per_light < 1)
+    return Error{std::string(kRenderedCameraWhere) + ": frames_per_light must be >= 1"};
   if (Status s = lineloc::sim::check_render_options(o.render); !s) {
-    return Error{std::string(kWhere) + ": " + s.error().message};
+    return Error{std::string(kRenderedCameraWhere) + ": " + s.error().message};
   }
-  return lineloc::sim::check_renderable(o.camera, std::string(kWhere) + ": camera");
+  return lineloc::sim::check_renderable(o.camera, std::string(kRenderedCameraWhere) + ": camera");
 }
 
 RenderedCameraSource::RenderedCameraSource(RenderedCameraOptions options) : options_(std::move(options)) {}
@@ -35,12 +32,12 @@ Status RenderedCameraSource::do_configure(const CameraConfig& config) {
   if (Status s = check_rendered_camera_options(options_); !s) return s;
   const RawFrameLayout& l = config.layout;
   if (l.coding != ColourCoding::kRgb8) {
-    return Error{std::string(kWhere) + ": coding " + to_string(l.coding) +
+    return Error{std::string(kRenderedCameraWhere) + ": coding " + to_string(l.coding) +
                  " is not rendered (the renderer draws all three sensors: use RGB8)"};
   }
   const cv::Size size = options_.camera.image_size;
   if (l.width != size.width || l.height != size.height) {
-    return Error{std::string(kWhere) + ": layout " + std::to_string(l.width) + "x" +
+    return Error{std::string(kRenderedCameraWhere) + ": layout " + std::to_string(l.width) + "x" +
                  std::to_string(l.height) + " differs from the camera description's image_size " +
                  std::to_string(size.width) + "x" + std::to_string(size.height)};
   }
@@ -48,7 +45,7 @@ Status RenderedCameraSource::do_configure(const CameraConfig& config) {
   CameraDescription camera = options_.camera;
   camera.sensor_bytes.assign(l.sensors.byte_to_sensor.begin(), l.sensors.byte_to_sensor.end());
   auto renderer = lineloc::sim::WorldRenderer::create(*options_.world, camera, options_.render, options_.seed,
-                                                      std::string(kWhere) + ": camera");
+                                                      std::string(kRenderedCameraWhere) + ": camera");
   if (!renderer) return renderer.error();
   renderer_ = std::move(*renderer);
   period_ns_ = static_cast<int64_t>(1e9 / config.rate_hz + 0.5);
@@ -56,7 +53,7 @@ Status RenderedCameraSource::do_configure(const CameraConfig& config) {
 }
 
 Status RenderedCameraSource::do_start() {
-  if (!renderer_) return Error{std::string(kWhere) + ": start before configure"};
+  if (!renderer_) return Error{std::string(kRenderedCameraWhere) + ": start before configure"};
   last_exposure_ns_ = 0;
   return ok_status();
 }

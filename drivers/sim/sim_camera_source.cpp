@@ -5,18 +5,12 @@
 #include <algorithm>
 #include <cstring>
 
+#include "drivers/sim/sleep_until.hpp"
 #include "drivers/sim/xb3_test_pattern.hpp"
 
 namespace lineloc::drivers {
-namespace {
 
-void sleep_until(int64_t t_ns) {
-  timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-
-}  // namespace
+using sim::sleep_until;
 
 SimCameraSource::SimCameraSource(SimCameraOptions options)
     : options_(std::move(options)), rng_(options_.seed) {

@@ -4,7 +4,7 @@ namespace lineloc::sim {
 namespace {
 
 // SplitMix64 finalizer: spreads nearby inputs (seed 1, seed 2) to unrelated 64-bit states.
-std::uint64_t mix(std::uint64_t x) {
+std::uint64_t splitmix(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
@@ -24,7 +24,7 @@ std::uint64_t fnv1a(std::string_view text) {
 }  // namespace
 
 Rng make_stream(std::uint64_t seed, std::string_view component, std::uint64_t index) {
-  const std::uint64_t state = mix(mix(mix(seed) ^ fnv1a(component)) ^ index);
+  const std::uint64_t state = splitmix(splitmix(splitmix(seed) ^ fnv1a(component)) ^ index);
   std::seed_seq seq{static_cast<std::uint32_t>(state), static_cast<std::uint32_t>(state >> 32)};
   return Rng(seq);
 }

@@ -8,7 +8,7 @@
 namespace lineloc::sim {
 namespace {
 
-cv::Vec3f mix(const cv::Vec3f& a, const cv::Vec3f& b, float t) { return a + (b - a) * t; }
+cv::Vec3f lerp_colour(const cv::Vec3f& a, const cv::Vec3f& b, float t) { return a + (b - a) * t; }
 float smoothstep(float lo, float hi, float x) {
   const float t = std::clamp((x - lo) / (hi - lo), 0.0f, 1.0f);
   return t * t * (3.0f - 2.0f * t);
@@ -20,7 +20,7 @@ cv::Vec3f brick(const FacadeStyle& s, float along, float z, float footprint) {
   constexpr float kLength = 0.23f, kCourse = 0.075f, kMortar = 0.012f;
   const cv::Vec3f mortar = s.trim * 0.4f + cv::Vec3f(0.35f, 0.36f, 0.37f);
   const float mortar_share = 1.0f - (kLength - kMortar) * (kCourse - kMortar) / (kLength * kCourse);
-  const cv::Vec3f average = mix(s.wall, mortar, mortar_share);
+  const cv::Vec3f average = lerp_colour(s.wall, mortar, mortar_share);
   const float keep = detail_weight(kCourse, footprint);
   if (keep <= 0) return average;
   const std::int32_t row = cell(z / kCourse);
@@ -30,7 +30,7 @@ cv::Vec3f brick(const FacadeStyle& s, float along, float z, float footprint) {
   const float inside =
       filtered_pulse((shifted - static_cast<float>(col)) * kLength, kMortar, kLength, footprint) *
       filtered_pulse(z - static_cast<float>(row) * kCourse, kMortar, kCourse, footprint);
-  return mix(average, mix(mortar, s.wall * tone, inside), keep);
+  return lerp_colour(average, lerp_colour(mortar, s.wall * tone, inside), keep);
 }
 
 // Precast panels 1.2 m wide, one storey high, with dark joints.
@@ -43,7 +43,7 @@ cv::Vec3f panels(const FacadeStyle& s, float along, float z, float footprint) {
   const float tone = 0.92f + 0.16f * hash_unit(col, row, 11, s.seed);
   const float inside = filtered_pulse(along - static_cast<float>(col) * kWidth, kJoint, kWidth, footprint) *
                        filtered_pulse(z - static_cast<float>(row) * height, kJoint, height, footprint);
-  return mix(s.wall, mix(joint, s.wall * tone, inside), keep);
+  return lerp_colour(s.wall, lerp_colour(joint, s.wall * tone, inside), keep);
 }
 
 // One window of the grid: frame, two panes split by a mullion, glass dark or lit, sometimes a blind.
@@ -71,8 +71,8 @@ cv::Vec3f with_windows(const FacadeStyle& s, const cv::Vec3f& wall, float along,
   if (count < 1 || z < s.sill * 0.5f) return wall;
   const float start = 0.5f * (length - static_cast<float>(count) * s.window_pitch);
   const float share_window = s.window_width * s.window_height / (s.window_pitch * s.floor_height);
-  const cv::Vec3f glass_mean = mix(s.glass, cv::Vec3f(0.45f, 0.65f, 0.75f), s.lit_fraction);
-  const cv::Vec3f average = mix(wall, mix(s.trim, glass_mean, 0.8f), share_window);
+  const cv::Vec3f glass_mean = lerp_colour(s.glass, cv::Vec3f(0.45f, 0.65f, 0.75f), s.lit_fraction);
+  const cv::Vec3f average = lerp_colour(wall, lerp_colour(s.trim, glass_mean, 0.8f), share_window);
   const float keep = detail_weight(std::min(s.window_width, s.window_height) * 0.5f, footprint);
   const float u = (along - start) / s.window_pitch;
   const std::int32_t col = cell(u);
@@ -89,7 +89,7 @@ cv::Vec3f with_windows(const FacadeStyle& s, const cv::Vec3f& wall, float along,
   const float blind = hash_unit(col, storey, 5, s.seed);
   if (blind < 0.35f && lz > s.sill + s.window_height * (1.0f - blind * 2.0f)) glass = s.wall * 0.9f;
   const cv::Vec3f detailed = wall * (1.0f - c.window) + s.trim * (c.window - c.glass) + glass * c.glass;
-  return mix(average, detailed, keep);
+  return lerp_colour(average, detailed, keep);
 }
 
 }  // namespace
@@ -138,7 +138,8 @@ cv::Vec3f ground_albedo(float x, float y, float clearance, float footprint, std:
         const float tone = 0.88f + 0.24f * hash_unit(cx, cy, 13, seed);
         const float inside = filtered_pulse(x - static_cast<float>(cx) * kSlab, kJoint, kSlab, footprint) *
                              filtered_pulse(y - static_cast<float>(cy) * kSlab, kJoint, kSlab, footprint);
-        slabs = mix(slabs, slabs * (0.55f + (tone - 0.55f) * inside), keep);  // dark joints, toned slabs
+        slabs =
+            lerp_colour(slabs, slabs * (0.55f + (tone - 0.55f) * inside), keep);  // dark joints, toned slabs
       }
       colour += slabs * pavement;
     }
@@ -146,7 +147,7 @@ cv::Vec3f ground_albedo(float x, float y, float clearance, float footprint, std:
   if (grass > 0) {
     const float tuft = band_limited_fbm2(x, y, 1.0f, 6, 0.65f, footprint, seed + 57);
     const cv::Vec3f lawn =
-        mix(cv::Vec3f(0.10f, 0.36f, 0.25f), cv::Vec3f(0.16f, 0.42f, 0.42f), 0.5f + 0.5f * broad) *
+        lerp_colour(cv::Vec3f(0.10f, 0.36f, 0.25f), cv::Vec3f(0.16f, 0.42f, 0.42f), 0.5f + 0.5f * broad) *
         (1.0f + 0.35f * tuft);
     colour += lawn * grass;
   }
@@ -159,7 +160,7 @@ cv::Vec3f crown_albedo(const TreeStyle& s, const Eigen::Vector3f& p, float footp
   const float hue = value_noise3(p.x() * 0.4f, p.y() * 0.4f, p.z() * 0.4f, s.seed + 3);
   // Gaps between clusters look into the shaded interior of the crown.
   shade = 0.35f + 0.65f * smoothstep(s.gap_threshold - 0.15f, s.gap_threshold + 0.15f, clusters);
-  const cv::Vec3f leaf = mix(s.leaf_dark, s.leaf_light, std::clamp(0.55f + clusters, 0.0f, 1.0f));
+  const cv::Vec3f leaf = lerp_colour(s.leaf_dark, s.leaf_light, std::clamp(0.55f + clusters, 0.0f, 1.0f));
   return leaf * (1.0f + 0.2f * hue);
 }
 
@@ -173,7 +174,7 @@ cv::Vec3f trunk_albedo(const TreeStyle& s, float around, float z, float footprin
 
 cv::Vec3f sky_radiance(const Lighting& light, const Eigen::Vector3f& d, float angular_footprint) {
   const float up = std::max(d.z(), 0.0f);
-  cv::Vec3f sky = mix(light.sky_horizon, light.sky_zenith, std::sqrt(up));
+  cv::Vec3f sky = lerp_colour(light.sky_horizon, light.sky_zenith, std::sqrt(up));
   if (up < 0.02f) return sky;
   // Clouds on a plane one unit above the camera: coordinates d.xy / d.z; a pixel covers about
   // angular_footprint / d.z^2 there.
@@ -183,7 +184,7 @@ cv::Vec3f sky_radiance(const Lighting& light, const Eigen::Vector3f& d, float an
   const float cloud = smoothstep(0.3f - light.cloud_cover, 0.6f - light.cloud_cover, n);
   const cv::Vec3f white = cv::Vec3f(0.96f, 0.95f, 0.94f) * (0.85f + 0.15f * n);
   // Clouds thin out towards the horizon where the plane is seen edge-on.
-  return mix(sky, white, cloud * smoothstep(0.02f, 0.15f, up));
+  return lerp_colour(sky, white, cloud * smoothstep(0.02f, 0.15f, up));
 }
 
 }  // namespace lineloc::sim

@@ -10,7 +10,7 @@
 namespace lineloc::sim {
 namespace {
 
-Status check_options(const WorldOptions& o) {
+Status check_world_options(const WorldOptions& o) {
   if (!(o.free_wall_height > 0)) return Error{"world: free wall height must be > 0"};
   if (!(o.min_building_height > 0 && o.max_building_height >= o.min_building_height)) {
     return Error{"world: building heights need 0 < min <= max"};
@@ -35,7 +35,7 @@ std::vector<WorldWall> World::walls() const {
 }
 
 Result<World> build_world(const LineMap& map, const WorldOptions& options, std::uint64_t seed) {
-  if (Status s = check_options(options); !s) return s.error();
+  if (Status s = check_world_options(options); !s) return s.error();
   World world;
   world.origin = map.origin;
   world.extent = map.extent();

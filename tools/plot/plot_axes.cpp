@@ -8,7 +8,7 @@
 namespace lineloc::tools {
 namespace {
 
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr int kAxesFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kGrid(225, 225, 225);
 const cv::Scalar kInk(0, 0, 0);
 
@@ -77,24 +77,25 @@ void PlotAxes::draw_frame(cv::Mat& img, const std::string& x_label, const std::s
     const cv::Point p = pixel(v, y0_);
     cv::line(img, {p.x, area_.y}, {p.x, area_.y + area_.height}, kGrid, 1);
     const std::string s = tick_label(v, step);
-    const cv::Size sz = cv::getTextSize(s, kFont, 0.4, 1, nullptr);
-    cv::putText(img, s, {p.x - sz.width / 2, area_.y + area_.height + 16}, kFont, 0.4, kInk, 1, cv::LINE_AA);
+    const cv::Size sz = cv::getTextSize(s, kAxesFont, 0.4, 1, nullptr);
+    cv::putText(img, s, {p.x - sz.width / 2, area_.y + area_.height + 16}, kAxesFont, 0.4, kInk, 1,
+                cv::LINE_AA);
   }
   for (double v : ticks(y0_, y1_, 6, step)) {
     const cv::Point p = pixel(x0_, v);
     cv::line(img, {area_.x, p.y}, {area_.x + area_.width, p.y}, kGrid, 1);
     const std::string s = tick_label(v, step);
-    const cv::Size sz = cv::getTextSize(s, kFont, 0.4, 1, nullptr);
-    cv::putText(img, s, {area_.x - sz.width - 6, p.y + sz.height / 2}, kFont, 0.4, kInk, 1, cv::LINE_AA);
+    const cv::Size sz = cv::getTextSize(s, kAxesFont, 0.4, 1, nullptr);
+    cv::putText(img, s, {area_.x - sz.width - 6, p.y + sz.height / 2}, kAxesFont, 0.4, kInk, 1, cv::LINE_AA);
   }
   cv::rectangle(img, area_, kInk, 1);
-  const cv::Size xs = cv::getTextSize(x_label, kFont, 0.5, 1, nullptr);
-  cv::putText(img, x_label, {area_.x + (area_.width - xs.width) / 2, area_.y + area_.height + 36}, kFont, 0.5,
-              kInk, 1, cv::LINE_AA);
+  const cv::Size xs = cv::getTextSize(x_label, kAxesFont, 0.5, 1, nullptr);
+  cv::putText(img, x_label, {area_.x + (area_.width - xs.width) / 2, area_.y + area_.height + 36}, kAxesFont,
+              0.5, kInk, 1, cv::LINE_AA);
   // Vertical text: draw horizontally on a strip, rotate it and paste it left of the axis.
-  const cv::Size ys = cv::getTextSize(y_label, kFont, 0.5, 1, nullptr);
+  const cv::Size ys = cv::getTextSize(y_label, kAxesFont, 0.5, 1, nullptr);
   cv::Mat strip(ys.height + 8, ys.width + 4, img.type(), cv::Scalar::all(255));
-  cv::putText(strip, y_label, {2, ys.height + 2}, kFont, 0.5, kInk, 1, cv::LINE_AA);
+  cv::putText(strip, y_label, {2, ys.height + 2}, kAxesFont, 0.5, kInk, 1, cv::LINE_AA);
   cv::rotate(strip, strip, cv::ROTATE_90_COUNTERCLOCKWISE);
   const int left = area_.x - 50 - strip.cols;
   const int top = area_.y + (area_.height - strip.rows) / 2;
@@ -119,7 +120,7 @@ void PlotAxes::draw_polyline(cv::Mat& img, const std::vector<cv::Point2d>& data,
 
 void draw_text(cv::Mat& img, const std::string& text, cv::Point origin, double scale,
                const cv::Scalar& colour) {
-  cv::putText(img, text, origin, kFont, scale, colour, 1, cv::LINE_AA);
+  cv::putText(img, text, origin, kAxesFont, scale, colour, 1, cv::LINE_AA);
 }
 
 void draw_dashed_line(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& colour, int thickness,
@@ -137,7 +138,7 @@ void draw_dashed_line(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& 
 void draw_legend(cv::Mat& img, cv::Point corner, const std::vector<LegendEntry>& entries) {
   int width = 0;
   for (const LegendEntry& e : entries)
-    width = std::max(width, cv::getTextSize(e.label, kFont, 0.45, 1, nullptr).width);
+    width = std::max(width, cv::getTextSize(e.label, kAxesFont, 0.45, 1, nullptr).width);
   const int row = 20;
   const cv::Rect box(corner.x, corner.y, width + 50, static_cast<int>(entries.size()) * row + 10);
   cv::rectangle(img, box, cv::Scalar::all(255), cv::FILLED);
@@ -161,7 +162,7 @@ void draw_legend(cv::Mat& img, cv::Point corner, const std::vector<LegendEntry>&
                       cv::FILLED);
         break;
     }
-    cv::putText(img, e.label, {corner.x + 40, y}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+    cv::putText(img, e.label, {corner.x + 40, y}, kAxesFont, 0.45, kInk, 1, cv::LINE_AA);
   }
 }
 

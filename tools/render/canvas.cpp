@@ -11,7 +11,7 @@ namespace {
 constexpr int kShift = 4;  // OpenCV sub-pixel bits: coordinates are passed as pixel * 16
 constexpr double kSub = 1 << kShift;
 
-cv::Point fixed(const cv::Point2d& p) {
+cv::Point subpixel(const cv::Point2d& p) {
   return {static_cast<int>(std::lround(p.x * kSub)), static_cast<int>(std::lround(p.y * kSub))};
 }
 
@@ -131,7 +131,8 @@ cv::Rect2d Canvas::clip_rect() const {
 
 void Canvas::line_px(cv::Point2d a, cv::Point2d b, const Stroke& stroke) {
   if (!clip_segment(a, b, clip_rect())) return;
-  cv::line(image_, fixed(a), fixed(b), stroke.colour, std::max(1, stroke.thickness_px), cv::LINE_AA, kShift);
+  cv::line(image_, subpixel(a), subpixel(b), stroke.colour, std::max(1, stroke.thickness_px), cv::LINE_AA,
+           kShift);
 }
 
 void Canvas::draw_segment(const Segment& s, const Stroke& stroke) {
@@ -158,7 +159,7 @@ void Canvas::draw_polygon(const std::vector<Vec2>& ring, const std::optional<Col
     if (px.size() >= 3) {
       std::vector<cv::Point> pts;
       pts.reserve(px.size());
-      for (const cv::Point2d& p : px) pts.push_back(fixed(p));
+      for (const cv::Point2d& p : px) pts.push_back(subpixel(p));
       const cv::Point* data = pts.data();
       const int n = static_cast<int>(pts.size());
       cv::fillPoly(image_, &data, &n, 1, *fill, cv::LINE_AA, kShift);
@@ -170,7 +171,7 @@ void Canvas::draw_polygon(const std::vector<Vec2>& ring, const std::optional<Col
 void Canvas::draw_point(const Vec2& p, const Colour& colour, double radius_px) {
   const cv::Point2d c = to_pixel(p);
   if (!clip_rect().contains(c)) return;
-  cv::circle(image_, fixed(c), static_cast<int>(std::lround(std::max(0.5, radius_px) * kSub)), colour,
+  cv::circle(image_, subpixel(c), static_cast<int>(std::lround(std::max(0.5, radius_px) * kSub)), colour,
              cv::FILLED, cv::LINE_AA, kShift);
 }
 
@@ -184,7 +185,7 @@ void Canvas::draw_pose(const Pose2& pose, const Colour& colour, double arrow_px,
   const cv::Point2d tip = c + arrow_px * cv::Point2d(std::cos(pose.theta), -std::sin(pose.theta));
   cv::Point2d a = c, b = tip;
   if (clip_segment(a, b, clip_rect()) && a == c && b == tip)
-    cv::arrowedLine(image_, fixed(c), fixed(tip), colour, thickness_px, cv::LINE_AA, kShift, 0.35);
+    cv::arrowedLine(image_, subpixel(c), subpixel(tip), colour, thickness_px, cv::LINE_AA, kShift, 0.35);
   draw_point(pose.translation(), colour, thickness_px + 1.5);
 }
 

@@ -16,7 +16,7 @@
 namespace lineloc::tools {
 namespace {
 
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr int kFurnitureFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kFontScale = 0.45;
 
 std::string metres_label(double m) {
@@ -46,7 +46,7 @@ void Canvas::draw_scale_bar(Corner corner) {
   const int bar_px = std::max(1, static_cast<int>(std::lround(length_m * scale_)));
   const std::string label = metres_label(length_m);
   int baseline = 0;
-  const cv::Size text = cv::getTextSize(label, kFont, kFontScale, 1, &baseline);
+  const cv::Size text = cv::getTextSize(label, kFurnitureFont, kFontScale, 1, &baseline);
   const cv::Size box(std::max(bar_px, text.width), text.height + 12);
   const cv::Point tl = place(corner, box, image_.size(), std::max(8, options_.margin_px / 4));
   const int y = tl.y + box.height - 2;
@@ -63,7 +63,7 @@ void Canvas::draw_legend(const std::vector<LegendItem>& items, Corner corner) {
   int text_w = 0;
   for (const LegendItem& item : items) {
     int baseline = 0;
-    text_w = std::max(text_w, cv::getTextSize(item.label, kFont, kFontScale, 1, &baseline).width);
+    text_w = std::max(text_w, cv::getTextSize(item.label, kFurnitureFont, kFontScale, 1, &baseline).width);
   }
   const cv::Size box(kPad * 3 + kSwatch + text_w, kPad * 2 + kRow * static_cast<int>(items.size()));
   const cv::Point tl = place(corner, box, image_.size(), std::max(8, options_.margin_px / 4));
@@ -95,7 +95,7 @@ void Canvas::draw_legend(const std::vector<LegendItem>& items, Corner corner) {
 
 void Canvas::draw_caption(const std::string& text, Corner corner, const Colour& colour, double font_scale) {
   int baseline = 0;
-  const cv::Size size = cv::getTextSize(text, kFont, font_scale, 1, &baseline);
+  const cv::Size size = cv::getTextSize(text, kFurnitureFont, font_scale, 1, &baseline);
   const cv::Point tl = place(corner, {size.width, size.height + baseline}, image_.size(), 6);
   draw_text_px({tl.x, tl.y + size.height}, text, colour, font_scale);
 }

@@ -20,7 +20,7 @@ Eigen::Isometry3d forward_looking(double up) {
   return t;
 }
 
-CameraDescription example() {
+CameraDescription example_camera() {
   CameraDescription c;
   c.image_size = {1280, 960};
   c.K1 = c.K2 = cv::Matx33d(983.0, 0, 643.6, 0, 983.0, 493.4, 0, 0, 1);
@@ -45,7 +45,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) { st
 
 TEST(CameraDescription, RoundTripsEveryField) {
   const auto path = temp_file("camera_roundtrip.yaml");
-  CameraDescription c = example();
+  CameraDescription c = example_camera();
   c.pair = StereoPair::kNarrow;
   c.bayer = BayerTile::kRGGB;
   ASSERT_TRUE(write_camera_description(path, c).ok());
@@ -65,7 +65,7 @@ TEST(CameraDescription, RoundTripsEveryField) {
 
 TEST(CameraDescription, CalibrationOnlyFileHasNoExtrinsics) {
   const auto path = temp_file("camera_calib_only.yaml");
-  CameraDescription c = example();
+  CameraDescription c = example_camera();
   c.T_head_camera.reset();
   c.T_base_head.reset();
   c.rms.reset();
@@ -76,7 +76,7 @@ TEST(CameraDescription, CalibrationOnlyFileHasNoExtrinsics) {
   EXPECT_FALSE(back->rms.has_value());
 }
 
-// Writes `example()` and then edits one line, so each case breaks exactly one thing.
+// Writes `example_camera()` and then edits one line, so each case breaks exactly one thing.
 std::string read_all(const std::filesystem::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -84,7 +84,7 @@ std::string read_all(const std::filesystem::path& p) {
 
 TEST(CameraDescription, ErrorsNameFileKeyAndReason) {
   const auto good = temp_file("camera_good.yaml");
-  ASSERT_TRUE(write_camera_description(good, example()).ok());
+  ASSERT_TRUE(write_camera_description(good, example_camera()).ok());
   const std::string text = read_all(good);
   struct Case {
     std::string from, to, key;
@@ -111,10 +111,10 @@ TEST(CameraDescription, ErrorsNameFileKeyAndReason) {
 }
 
 TEST(CameraDescription, RejectsNonRotationAndZeroBaseline) {
-  CameraDescription c = example();
+  CameraDescription c = example_camera();
   c.R = cv::Matx33d(1, 0.2, 0, 0, 1, 0, 0, 0, 1);
   EXPECT_FALSE(validate_camera_description(c, "x").ok());
-  c = example();
+  c = example_camera();
   c.T = {0, 0, 0};
   auto s = validate_camera_description(c, "x");
   ASSERT_FALSE(s.ok());
@@ -131,7 +131,7 @@ TEST(CameraDescription, MissingAndGarbageFiles) {
 }
 
 TEST(CameraDescription, NarrowPairNeedsTheMiddleSensor) {
-  CameraDescription c = example();
+  CameraDescription c = example_camera();
   c.pair = StereoPair::kNarrow;
   c.sensor_bytes = {Sensor::kRight, Sensor::kLeft};  // a 16-bit frame carries only the wide pair
   auto s = validate_camera_description(c, "x");
@@ -159,7 +159,7 @@ TEST(CameraDescription, BayerCodesDecodeSyntheticMosaics) {
 }
 
 TEST(CameraDescription, ViewTransformFollowsPanLeftTiltUp) {
-  const CameraDescription c = example();
+  const CameraDescription c = example_camera();
   const Eigen::Vector3d forward(0, 0, 1);  // optical axis
   const Eigen::Vector3d straight = base_from_camera(c, 0, 0).linear() * forward;
   EXPECT_TRUE(straight.isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
@@ -171,7 +171,7 @@ TEST(CameraDescription, ViewTransformFollowsPanLeftTiltUp) {
 }
 
 TEST(CameraDescription, SensorMapMatchesCoding) {
-  CameraDescription c = example();
+  CameraDescription c = example_camera();
   auto rgb = sensor_map_for(c, ColourCoding::kRgb8);
   ASSERT_TRUE(rgb.ok());
   EXPECT_EQ(rgb->byte_to_sensor[2], Sensor::kLeft);

@@ -9,13 +9,13 @@
 namespace lineloc {
 namespace {
 
-std::span<const uint8_t> bytes_of(const std::string& s) {
+std::span<const uint8_t> bytes_of_string(const std::string& s) {
   return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
 }
 
 TEST(Xb3RawFrameFile, HeaderWithCommentParses) {
   const std::string head = "P6\n# recorded by lineloc\n1280 960\n255\n\x01\x02";
-  auto h = parse_raw_frame_header(bytes_of(head));
+  auto h = parse_raw_frame_header(bytes_of_string(head));
   ASSERT_TRUE(h.ok()) << h.error().message;
   EXPECT_EQ(h->coding, ColourCoding::kRgb8);
   EXPECT_EQ(h->width, 1280);
@@ -24,13 +24,13 @@ TEST(Xb3RawFrameFile, HeaderWithCommentParses) {
 }
 
 TEST(Xb3RawFrameFile, SixteenBitNeedsMaxval65535) {
-  auto good = parse_raw_frame_header(bytes_of(raw_frame_header(ColourCoding::kRaw16, 640, 480)));
+  auto good = parse_raw_frame_header(bytes_of_string(raw_frame_header(ColourCoding::kRaw16, 640, 480)));
   ASSERT_TRUE(good.ok());
   EXPECT_EQ(good->coding, ColourCoding::kRaw16);
-  auto bad = parse_raw_frame_header(bytes_of("P5\n640 480\n255\n"));
+  auto bad = parse_raw_frame_header(bytes_of_string("P5\n640 480\n255\n"));
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("maxval 65535"), std::string::npos);
-  EXPECT_FALSE(parse_raw_frame_header(bytes_of("P3\n2 2\n255\n")).ok());
+  EXPECT_FALSE(parse_raw_frame_header(bytes_of_string("P3\n2 2\n255\n")).ok());
 }
 
 TEST(Xb3RawFrameFile, WriteThenReadKeepsTheBytes) {

@@ -19,7 +19,7 @@ std::vector<LabelledImage> scenes(int first, int count) {
   return out;
 }
 
-ClassifierTrainingOptions small_options(FeatureSet set) {
+ClassifierTrainingOptions small_training_options(FeatureSet set) {
   ClassifierTrainingOptions o;
   o.features.set = set;
   o.max_windows = 240;
@@ -30,18 +30,18 @@ ClassifierTrainingOptions small_options(FeatureSet set) {
 // Trained once for the whole suite: a few seconds at most.
 const TrainedClassifier& trained() {
   static const TrainedClassifier model = [] {
-    auto t = train_building_classifier(scenes(0, 8), small_options(FeatureSet::kExtended));
+    auto t = train_building_classifier(scenes(0, 8), small_training_options(FeatureSet::kExtended));
     if (!t) throw std::runtime_error(t.error().message);
     return std::move(*t);
   }();
   return model;
 }
 
-struct TempDir {
+struct ModelTempDir {
   std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("lineloc_classifier_test_" + std::to_string(::getpid()));
-  TempDir() { std::filesystem::create_directories(path); }
-  ~TempDir() { std::filesystem::remove_all(path); }
+  ModelTempDir() { std::filesystem::create_directories(path); }
+  ~ModelTempDir() { std::filesystem::remove_all(path); }
 };
 
 std::string read_text(const std::filesystem::path& p) {
@@ -51,7 +51,7 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-void write_text(const std::filesystem::path& p, const std::string& text) {
+void write_model_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
@@ -96,7 +96,7 @@ TEST(ClassifierModelTest, FastDecisionEqualsOpenCvPredict) {
 }
 
 TEST(ClassifierModelTest, SaveLoadRoundTripGivesTheSameProbabilities) {
-  TempDir dir;
+  ModelTempDir dir;
   const BuildingClassifier& c = trained().classifier;
   ASSERT_TRUE(c.save(dir.path / "m.yaml").ok());
   auto loaded = BuildingClassifier::load(dir.path / "m.yaml");
@@ -116,10 +116,10 @@ TEST(ClassifierModelTest, SaveLoadRoundTripGivesTheSameProbabilities) {
 }
 
 TEST(ClassifierModelTest, PaperFeatureSetTrainsAndRoundTrips) {
-  auto t = train_building_classifier(scenes(0, 6), small_options(FeatureSet::kPaper));
+  auto t = train_building_classifier(scenes(0, 6), small_training_options(FeatureSet::kPaper));
   ASSERT_TRUE(t.ok()) << t.error().message;
   EXPECT_EQ(t->classifier.model().scaling.size(), 6);
-  TempDir dir;
+  ModelTempDir dir;
   ASSERT_TRUE(t->classifier.save(dir.path / "paper.yaml").ok());
   auto loaded = BuildingClassifier::load(dir.path / "paper.yaml");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
@@ -127,7 +127,7 @@ TEST(ClassifierModelTest, PaperFeatureSetTrainsAndRoundTrips) {
 }
 
 TEST(ClassifierModelTest, MissingCorruptTruncatedAndWrongVersionFilesAreErrorsNamingTheFile) {
-  TempDir dir;
+  ModelTempDir dir;
   const std::filesystem::path good = dir.path / "good.yaml";
   ASSERT_TRUE(trained().classifier.save(good).ok());
   const std::string text = read_text(good);
@@ -138,40 +138,40 @@ TEST(ClassifierModelTest, MissingCorruptTruncatedAndWrongVersionFilesAreErrorsNa
     EXPECT_NE(r.error().message.find(reason), std::string::npos) << r.error().message;
   };
   expect_error(dir.path / "absent.yaml", "cannot open");
-  write_text(dir.path / "empty.yaml", "");
+  write_model_text(dir.path / "empty.yaml", "");
   expect_error(dir.path / "empty.yaml", "empty file");
-  write_text(dir.path / "garbage.yaml", "\x01\x02 {[ not yaml ::: ]\n\t\"");
+  write_model_text(dir.path / "garbage.yaml", "\x01\x02 {[ not yaml ::: ]\n\t\"");
   expect_error(dir.path / "garbage.yaml", "not a model file");
-  write_text(dir.path / "bad_yaml.yaml", "%YAML:1.0\n---\nlineloc_building_classifier: [1\n  {\n");
+  write_model_text(dir.path / "bad_yaml.yaml", "%YAML:1.0\n---\nlineloc_building_classifier: [1\n  {\n");
   expect_error(dir.path / "bad_yaml.yaml", "corrupt model file");
-  write_text(dir.path / "other.yaml", "%YAML:1.0\n---\nsomething: 1\n");
+  write_model_text(dir.path / "other.yaml", "%YAML:1.0\n---\nsomething: 1\n");
   expect_error(dir.path / "other.yaml", "not a lineloc building classifier");
   std::string v2 = text;
   v2.replace(v2.find("lineloc_building_classifier: 1"), 30, "lineloc_building_classifier: 2");
-  write_text(dir.path / "v2.yaml", v2);
+  write_model_text(dir.path / "v2.yaml", v2);
   expect_error(dir.path / "v2.yaml", "unsupported model version 2");
   std::string wrong_set = text;
   wrong_set.replace(wrong_set.find("feature_set: extended"), 21, "feature_set: paper   ");
-  write_text(dir.path / "set.yaml", wrong_set);
+  write_model_text(dir.path / "set.yaml", wrong_set);
   expect_error(dir.path / "set.yaml", "normalization");
   // Truncated anywhere: an error, never a crash.
   for (int k = 1; k < 40; ++k) {
     const std::filesystem::path p = dir.path / ("cut" + std::to_string(k) + ".yaml");
-    write_text(p, text.substr(0, text.size() * static_cast<std::size_t>(k) / 40));
+    write_model_text(p, text.substr(0, text.size() * static_cast<std::size_t>(k) / 40));
     expect_error(p, "");
   }
 }
 
 TEST(ClassifierModelTest, TrainingRejectsBadOptionsAndTooFewWindows) {
-  ClassifierTrainingOptions o = small_options(FeatureSet::kExtended);
+  ClassifierTrainingOptions o = small_training_options(FeatureSet::kExtended);
   o.c = -1;
   EXPECT_FALSE(train_building_classifier(scenes(0, 3), o).ok());
-  o = small_options(FeatureSet::kExtended);
+  o = small_training_options(FeatureSet::kExtended);
   o.building_class = 9;  // no such windows
   auto t = train_building_classifier(scenes(0, 3), o);
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error().message.find("too few windows"), std::string::npos) << t.error().message;
-  EXPECT_FALSE(train_building_classifier({}, small_options(FeatureSet::kPaper)).ok());
+  EXPECT_FALSE(train_building_classifier({}, small_training_options(FeatureSet::kPaper)).ok());
 }
 
 }  // namespace

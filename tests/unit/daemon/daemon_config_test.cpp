@@ -21,12 +21,12 @@ std::string minimal_sim() {
          "sim: {scans: 3}\n";
 }
 
-Result<DaemonConfig> parse(const std::string& yaml) {
+Result<DaemonConfig> parse_config_text(const std::string& yaml) {
   return parse_daemon_config(yaml, kConfig / "test.yaml");
 }
 
-void expect_error(const std::string& yaml, const std::string& fragment) {
-  auto c = parse(yaml);
+void expect_config_error(const std::string& yaml, const std::string& fragment) {
+  auto c = parse_config_text(yaml);
   ASSERT_FALSE(c.ok()) << "accepted:\n" << yaml;
   EXPECT_NE(c.error().message.find(fragment), std::string::npos) << c.error().message;
 }
@@ -81,31 +81,32 @@ TEST(DaemonConfig, OverridesReplaceSocketAndStateDir) {
 }
 
 TEST(DaemonConfig, ErrorsNameTheKeyPathAndLine) {
-  expect_error("", "the file is empty");
-  expect_error("lineloc_daemon: 2\nprofile: sim\n",
-               "test.yaml:1: lineloc_daemon: version 2 is not supported");
-  expect_error("profile: sim\n", "lineloc_daemon: required");
-  expect_error("lineloc_daemon: 1\nprofile: robot\nmap: maps/campus.yaml\n",
-               "profile: 'robot' is not one of");
-  expect_error(minimal_sim() + "colour: blue\n", "test.yaml:8: colour: unknown key");
-  expect_error("lineloc_daemon: 1\nprofile: sim\nmap: maps/none.yaml\n", "map: maps/none.yaml: no such file");
-  expect_error("lineloc_daemon: [1\n", "not valid YAML");
+  expect_config_error("", "the file is empty");
+  expect_config_error("lineloc_daemon: 2\nprofile: sim\n",
+                      "test.yaml:1: lineloc_daemon: version 2 is not supported");
+  expect_config_error("profile: sim\n", "lineloc_daemon: required");
+  expect_config_error("lineloc_daemon: 1\nprofile: robot\nmap: maps/campus.yaml\n",
+                      "profile: 'robot' is not one of");
+  expect_config_error(minimal_sim() + "colour: blue\n", "test.yaml:8: colour: unknown key");
+  expect_config_error("lineloc_daemon: 1\nprofile: sim\nmap: maps/none.yaml\n",
+                      "map: maps/none.yaml: no such file");
+  expect_config_error("lineloc_daemon: [1\n", "not valid YAML");
   std::string bad_mode = minimal_sim() + "server: {mode: '0999'}\n";
-  expect_error(bad_mode, "server.mode: '0999' is not an octal file mode");
-  expect_error(minimal_sim() + "logging: {level: loud}\n", "logging.level: 'loud' is not one of");
-  expect_error(minimal_sim() + "state: {period: -1}\n", "state.period: -1 is out of range");
-  expect_error(minimal_sim() + "realtime: {threads: {camera: {priority: 120}}}\n",
-               "realtime.threads.camera.priority: 120 is out of range [0, 99]");
-  expect_error(minimal_sim() + "realtime: {threads: {gpu: {priority: 1}}}\n",
-               "realtime.threads.gpu: unknown key");
-  expect_error(minimal_sim() + "acquisition: {stopped_for: fast}\n",
-               "acquisition.stopped_for: 'fast' is not a number");
-  expect_error(minimal_sim() + "initial_pose: {x: 1, y: 2}\n", "initial_pose.sigma_xy: required");
-  expect_error(minimal_sim() + "initial_pose: {x: 1, y: .nan, sigma_xy: 1}\n",
-               "initial_pose.y: must be a finite number");
-  expect_error(minimal_sim() + "localization: {colour: 1}\n", "localization.colour: unknown key");
-  expect_error(minimal_sim() + "replay: {session: x}\n",
-               "replay: only the replay profile takes a replay section");
+  expect_config_error(bad_mode, "server.mode: '0999' is not an octal file mode");
+  expect_config_error(minimal_sim() + "logging: {level: loud}\n", "logging.level: 'loud' is not one of");
+  expect_config_error(minimal_sim() + "state: {period: -1}\n", "state.period: -1 is out of range");
+  expect_config_error(minimal_sim() + "realtime: {threads: {camera: {priority: 120}}}\n",
+                      "realtime.threads.camera.priority: 120 is out of range [0, 99]");
+  expect_config_error(minimal_sim() + "realtime: {threads: {gpu: {priority: 1}}}\n",
+                      "realtime.threads.gpu: unknown key");
+  expect_config_error(minimal_sim() + "acquisition: {stopped_for: fast}\n",
+                      "acquisition.stopped_for: 'fast' is not a number");
+  expect_config_error(minimal_sim() + "initial_pose: {x: 1, y: 2}\n", "initial_pose.sigma_xy: required");
+  expect_config_error(minimal_sim() + "initial_pose: {x: 1, y: .nan, sigma_xy: 1}\n",
+                      "initial_pose.y: must be a finite number");
+  expect_config_error(minimal_sim() + "localization: {colour: 1}\n", "localization.colour: unknown key");
+  expect_config_error(minimal_sim() + "replay: {session: x}\n",
+                      "replay: only the replay profile takes a replay section");
 }
 
 TEST(DaemonConfig, SimFaultsAreScheduledByKindAndTime) {
@@ -113,7 +114,7 @@ TEST(DaemonConfig, SimFaultsAreScheduledByKindAndTime) {
   yaml.replace(yaml.find("sim: {scans: 3}"), 15,
                "sim: {scans: 3, faults: [{at: 31, pantilt_hangup: 3}, {at: 60, can_silence: 2.5}, "
                "{at: 80, camera_drop: 2}]}");
-  auto c = parse(yaml);
+  auto c = parse_config_text(yaml);
   ASSERT_TRUE(c.ok()) << c.error().message;
   ASSERT_EQ(c->sim->faults.size(), 3u);
   EXPECT_EQ(c->sim->faults[0].kind, SimFault::Kind::kPanTiltHangUp);
@@ -122,26 +123,27 @@ TEST(DaemonConfig, SimFaultsAreScheduledByKindAndTime) {
   EXPECT_EQ(c->sim->faults[2].kind, SimFault::Kind::kCameraDrop);
   EXPECT_DOUBLE_EQ(c->sim->faults[2].at, 80);
   const std::string base = minimal_sim().substr(0, minimal_sim().find("sim: {scans"));
-  expect_error(base + "sim: {faults: {at: 1}}\n", "sim.faults: expected a list");
-  expect_error(base + "sim: {faults: [{pantilt_hangup: 1}]}\n", "sim.faults[0].at: required");
-  expect_error(base + "sim: {faults: [{at: 1}]}\n", "give exactly one of");
-  expect_error(base + "sim: {faults: [{at: 1, can_silence: 1, camera_drop: 2}]}\n", "give exactly one of");
-  expect_error(base + "sim: {faults: [{at: 1, camera_drop: 0}]}\n",
-               "sim.faults[0].camera_drop: 0 is out of range");
-  expect_error(base + "sim: {faults: [{at: 1, laser: 1}]}\n", "sim.faults[0].laser: unknown key");
+  expect_config_error(base + "sim: {faults: {at: 1}}\n", "sim.faults: expected a list");
+  expect_config_error(base + "sim: {faults: [{pantilt_hangup: 1}]}\n", "sim.faults[0].at: required");
+  expect_config_error(base + "sim: {faults: [{at: 1}]}\n", "give exactly one of");
+  expect_config_error(base + "sim: {faults: [{at: 1, can_silence: 1, camera_drop: 2}]}\n",
+                      "give exactly one of");
+  expect_config_error(base + "sim: {faults: [{at: 1, camera_drop: 0}]}\n",
+                      "sim.faults[0].camera_drop: 0 is out of range");
+  expect_config_error(base + "sim: {faults: [{at: 1, laser: 1}]}\n", "sim.faults[0].laser: unknown key");
 }
 
 TEST(DaemonConfig, ProfileSectionsMustFitTheProfile) {
   std::string hw = minimal_sim();
   hw.replace(hw.find("profile: sim"), 12, "profile: hardware");
-  expect_error(hw, "sim: only the sim profile takes a sim section");
+  expect_config_error(hw, "sim: only the sim profile takes a sim section");
   std::string no_sim = minimal_sim();
   no_sim = no_sim.substr(0, no_sim.find("sim: {scans"));
-  expect_error(no_sim, "sim: required in the sim profile");
+  expect_config_error(no_sim, "sim: required in the sim profile");
   std::string dc = minimal_sim();
   dc.replace(dc.find("source: sim-render"), 18, "source: dc1394");
-  expect_error(dc, "the sim profile renders its camera");
-  expect_error("lineloc_daemon: 1\nprofile: hardware\nmap: maps/campus.yaml\n", "camera: required");
+  expect_config_error(dc, "the sim profile renders its camera");
+  expect_config_error("lineloc_daemon: 1\nprofile: hardware\nmap: maps/campus.yaml\n", "camera: required");
 }
 
 }  // namespace

@@ -73,12 +73,12 @@ const std::vector<CommandVector>& command_vectors() {
   return v;
 }
 
-std::vector<uint8_t> bytes_of(std::span<const uint8_t> s) { return {s.begin(), s.end()}; }
+std::vector<uint8_t> copy_bytes(std::span<const uint8_t> s) { return {s.begin(), s.end()}; }
 
 TEST(BiclopsCodec, EncodesEveryOpcodeAsTheByteVector) {
   for (const CommandVector& c : command_vectors()) {
     const CommandPacket p = encode_command(c.address, c.axis, c.op, c.words);
-    EXPECT_EQ(bytes_of(p.view()), c.bytes) << to_string(c.op);
+    EXPECT_EQ(copy_bytes(p.view()), c.bytes) << to_string(c.op);
     EXPECT_TRUE(checksum_ok(p.view())) << to_string(c.op);
   }
 }
@@ -168,7 +168,7 @@ TEST(BiclopsCodec, ParsesRepliesWithTheExpectedWordCounts) {
   parser.expect(0);
   EXPECT_EQ(parse_all(parser, {0x00, 0x00}, &n).status, status::kOk);
   EXPECT_EQ(n, 4);
-  EXPECT_EQ(bytes_of(encode_reply(status::kOk, std::array<uint16_t, 2>{0xFFFF, 0xF060}).view()),
+  EXPECT_EQ(copy_bytes(encode_reply(status::kOk, std::array<uint16_t, 2>{0xFFFF, 0xF060}).view()),
             kPositionReply);
 }
 

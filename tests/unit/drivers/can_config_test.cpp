@@ -32,7 +32,7 @@ TEST(CanConfig, ParsesTheDesignExample) {
   EXPECT_DOUBLE_EQ(c->track_width, 0.56);
 }
 
-void expect_error(const std::string& yaml, const std::string& part) {
+void expect_can_error(const std::string& yaml, const std::string& part) {
   auto c = parse_odometry_config_text(yaml, "odom.yaml");
   ASSERT_FALSE(c) << "accepted: " << yaml;
   EXPECT_NE(c.error().message.find(part), std::string::npos) << c.error().message;
@@ -40,18 +40,18 @@ void expect_error(const std::string& yaml, const std::string& part) {
 }
 
 TEST(CanConfig, ErrorsNameTheKeyPathAndReason) {
-  expect_error("other: 1\n", "no 'odometry:' section");
-  expect_error("odometry:\n  can:\n    left: {bytes: 5}\n", "odometry.can.left.bytes: must be 1..4");
-  expect_error("odometry:\n  can:\n    left: {endian: middle}\n", "odometry.can.left.endian");
-  expect_error("odometry:\n  can:\n    right: {signed: maybe}\n", "odometry.can.right.signed");
-  expect_error("odometry:\n  can:\n    frame_id: 0xZZ\n", "odometry.can.frame_id: expected an integer");
-  expect_error("odometry:\n  can:\n    frame_id: 0x800\n", "odometry.can.frame_id");
-  expect_error("odometry:\n  track_width: -1\n", "odometry.track_width: must be > 0");
-  expect_error("odometry:\n  track_width: wide\n", "odometry.track_width: expected a number");
-  expect_error("odometry:\n  ticks_per_metre: {left: 0}\n", "odometry.ticks_per_metre.left");
-  expect_error("odometry:\n  trackwidth: 0.5\n", "odometry.trackwidth: unknown key");
-  expect_error("odometry:\n  can:\n    right: {offset: 6, bytes: 4}\n", "odometry.can.right.offset");
-  expect_error("odometry: [1, 2\n", "odom.yaml:");  // YAML syntax error, with a line
+  expect_can_error("other: 1\n", "no 'odometry:' section");
+  expect_can_error("odometry:\n  can:\n    left: {bytes: 5}\n", "odometry.can.left.bytes: must be 1..4");
+  expect_can_error("odometry:\n  can:\n    left: {endian: middle}\n", "odometry.can.left.endian");
+  expect_can_error("odometry:\n  can:\n    right: {signed: maybe}\n", "odometry.can.right.signed");
+  expect_can_error("odometry:\n  can:\n    frame_id: 0xZZ\n", "odometry.can.frame_id: expected an integer");
+  expect_can_error("odometry:\n  can:\n    frame_id: 0x800\n", "odometry.can.frame_id");
+  expect_can_error("odometry:\n  track_width: -1\n", "odometry.track_width: must be > 0");
+  expect_can_error("odometry:\n  track_width: wide\n", "odometry.track_width: expected a number");
+  expect_can_error("odometry:\n  ticks_per_metre: {left: 0}\n", "odometry.ticks_per_metre.left");
+  expect_can_error("odometry:\n  trackwidth: 0.5\n", "odometry.trackwidth: unknown key");
+  expect_can_error("odometry:\n  can:\n    right: {offset: 6, bytes: 4}\n", "odometry.can.right.offset");
+  expect_can_error("odometry: [1, 2\n", "odom.yaml:");  // YAML syntax error, with a line
 }
 
 TEST(CanConfig, MissingFileIsAnError) {

@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kWallX = 10.0;  // the front wall of the one building, straight ahead of the robot
 
-std::shared_ptr<const lineloc::sim::World> wall_world() {
+std::shared_ptr<const lineloc::sim::World> one_wall_world() {
   auto w = std::make_shared<lineloc::sim::World>();
   w->buildings.push_back({{{kWallX, -20}, {kWallX + 20, -20}, {kWallX + 20, 20}, {kWallX, 20}}, 8.0, "box"});
   w->extent.extend(Vec2(-30, -30));
@@ -29,7 +29,7 @@ struct Head {
 
 RenderedCameraOptions options(const CameraDescription& camera, const Head* head, uint64_t* poses_asked) {
   RenderedCameraOptions o;
-  o.world = wall_world();
+  o.world = one_wall_world();
   o.camera = camera;
   o.seed = 5;
   o.true_pose = [poses_asked](int64_t) {

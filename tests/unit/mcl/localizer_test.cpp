@@ -10,7 +10,7 @@
 namespace lineloc {
 namespace {
 
-LocalizerOptions small_options() {
+LocalizerOptions small_localizer_options() {
   LocalizerOptions o;
   o.initial_particles = 3000;
   o.kld.max_particles = 5000;
@@ -33,7 +33,7 @@ TEST(GlobalSearch, FindsTheTruePoseAmongTopCandidates) {
 
 TEST(Localizer, ConvergesFromRoughStartAndTracksMotion) {
   const LineMap map = testing::synthetic_city();
-  auto loc = Localizer::create(map, small_options(), 42, serial_executor());
+  auto loc = Localizer::create(map, small_localizer_options(), 42, serial_executor());
   ASSERT_TRUE(loc.ok()) << loc.error().message;
   Pose2 truth{70.5, 70.5, 0.3};
   (*loc)->reset(InitialPose{73.0, 68.0, 5.0, std::nullopt, std::nullopt});
@@ -55,7 +55,7 @@ TEST(Localizer, SameSeedSameResult) {
   const Pose2 truth{70.5, 45.5, 2.0};
   Pose2 results[2];
   for (Pose2& out : results) {
-    auto loc = Localizer::create(map, small_options(), 9, serial_executor());
+    auto loc = Localizer::create(map, small_localizer_options(), 9, serial_executor());
     ASSERT_TRUE(loc.ok());
     (*loc)->reset(std::nullopt);
     out = (*loc)->correct(testing::ideal_scan(map, truth)).estimate.pose;
@@ -91,7 +91,7 @@ namespace {
 
 TEST(Localizer, PaperSensorModelTracksFromAKnownStart) {
   const LineMap map = testing::synthetic_city();
-  LocalizerOptions o = small_options();
+  LocalizerOptions o = small_localizer_options();
   o.sensor_model = SensorModel::kPaper;
   auto loc = Localizer::create(map, o, 5, serial_executor());
   ASSERT_TRUE(loc.ok()) << loc.error().message;
@@ -117,7 +117,7 @@ namespace {
 // Tracks at A, then is carried to B without odometry; returns the scan (counted from the kidnap) at which
 // recovery first injected particles, and whether the filter ended at B.
 std::pair<int, bool> scans_until_injection(int confirmations,
-                                           const LocalizerOptions& base = small_options()) {
+                                           const LocalizerOptions& base = small_localizer_options()) {
   const LineMap map = testing::synthetic_city();
   LocalizerOptions o = base;
   o.recovery.confirmations = confirmations;
@@ -148,7 +148,7 @@ TEST(LocalizerRecovery, AChallengerMustWinTheConfiguredNumberOfScansBeforeInject
 
 TEST(LocalizerRecovery, SearchesNearTheLostEstimateOnAFinerGrid) {
   // A whole-map search too coarse to nominate the place the robot was carried to (70 m away).
-  LocalizerOptions coarse = small_options();
+  LocalizerOptions coarse = small_localizer_options();
   coarse.global_search.position_step = 9.0;
   coarse.global_search.heading_step_deg = 30.0;
   coarse.global_search.top_k = 20;
@@ -201,7 +201,7 @@ TEST(LocalizerOptionsYaml, InteriorWallKeysAreReadAndValidated) {
 // drops, it is bad from the start. Returns whether the filter ends at A.
 bool finds_the_truth_after_a_wrong_start(int audit_every) {
   const LineMap map = testing::synthetic_city();
-  LocalizerOptions o = small_options();
+  LocalizerOptions o = small_localizer_options();
   o.recovery.audit_every = audit_every;
   o.recovery.confirmations = 1;
   auto loc = Localizer::create(map, o, 5, serial_executor());
@@ -269,7 +269,7 @@ Pose2 end_after_kidnap_to_a_lone_building(double unconfirmed_wall_cost) {
   for (const MapPolygon& p :
        {box_building(60, 180, 78, 228), box_building(82, 222, 96, 236), box_building(82, 172, 96, 186)})
     map.polygons.push_back(p);
-  LocalizerOptions o = small_options();
+  LocalizerOptions o = small_localizer_options();
   o.recovery.unconfirmed_wall_cost = unconfirmed_wall_cost;
   auto loc = Localizer::create(map, o, 3, serial_executor());
   if (!loc.ok()) return Pose2{};

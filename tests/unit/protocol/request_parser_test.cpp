@@ -9,7 +9,7 @@
 namespace lineloc::protocol {
 namespace {
 
-std::string error_of(std::string_view line) {
+std::string request_error(std::string_view line) {
   auto r = parse_request(line);
   EXPECT_FALSE(r.ok()) << line;
   return r.ok() ? std::string() : r.error().message;
@@ -56,65 +56,67 @@ TEST(ParseRequest, UnknownExtraKeysAreIgnored) {
 }
 
 TEST(ParseRequest, NotJsonNamesTheByteOffset) {
-  const std::string e = error_of(R"({"cmd":"poll",})");
+  const std::string e = request_error(R"({"cmd":"poll",})");
   EXPECT_NE(e.find("not JSON"), std::string::npos) << e;
   EXPECT_NE(e.find("at byte 15"), std::string::npos) << e;
-  EXPECT_NE(error_of("").find("not JSON"), std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"poll"} trailing)").find("not JSON"), std::string::npos);
-  EXPECT_NE(error_of("{\"x\":NaN}").find("not JSON"), std::string::npos);
-  EXPECT_NE(error_of(std::string("\x00\xff\xfe garbage", 11)).find("not JSON"), std::string::npos);
+  EXPECT_NE(request_error("").find("not JSON"), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"poll"} trailing)").find("not JSON"), std::string::npos);
+  EXPECT_NE(request_error("{\"x\":NaN}").find("not JSON"), std::string::npos);
+  EXPECT_NE(request_error(std::string("\x00\xff\xfe garbage", 11)).find("not JSON"), std::string::npos);
 }
 
 TEST(ParseRequest, NotAnObject) {
-  EXPECT_NE(error_of("[1,2]").find("must be a JSON object, got an array"), std::string::npos);
-  EXPECT_NE(error_of("\"poll\"").find("got string \"poll\""), std::string::npos);
-  EXPECT_NE(error_of("42").find("got number 42"), std::string::npos);
+  EXPECT_NE(request_error("[1,2]").find("must be a JSON object, got an array"), std::string::npos);
+  EXPECT_NE(request_error("\"poll\"").find("got string \"poll\""), std::string::npos);
+  EXPECT_NE(request_error("42").find("got number 42"), std::string::npos);
 }
 
 TEST(ParseRequest, CmdMissingWrongTypeOrUnknown) {
-  EXPECT_NE(error_of(R"({"enable":true})").find("no \"cmd\" (one of watch, poll"), std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":7})").find("\"cmd\" must be a string"), std::string::npos);
-  const std::string e = error_of(R"({"cmd":"fly"})");
+  EXPECT_NE(request_error(R"({"enable":true})").find("no \"cmd\" (one of watch, poll"), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":7})").find("\"cmd\" must be a string"), std::string::npos);
+  const std::string e = request_error(R"({"cmd":"fly"})");
   EXPECT_NE(e.find("unknown cmd \"fly\""), std::string::npos) << e;
   EXPECT_NE(e.find("set_pose"), std::string::npos) << e;
-  EXPECT_NE(error_of(R"({"cmd":"POLL"})").find("unknown cmd"), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"POLL"})").find("unknown cmd"), std::string::npos);
 }
 
 TEST(ParseRequest, WrongTypes) {
+  EXPECT_NE(request_error(R"({"cmd":"watch","enable":1})")
+                .find("watch: \"enable\" must be true or false, got number 1"),
+            std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"watch","enable":"yes"})").find("got string \"yes\""), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":"1","y":2})")
+                .find("set_pose: \"x\" must be a number, got string"),
+            std::string::npos);
   EXPECT_NE(
-      error_of(R"({"cmd":"watch","enable":1})").find("watch: \"enable\" must be true or false, got number 1"),
+      request_error(R"({"cmd":"set_pose","x":1,"y":true})").find("\"y\" must be a number, got boolean true"),
       std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"watch","enable":"yes"})").find("got string \"yes\""), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":1,"y":[2]})").find("\"y\" must be a number, got an array"),
+            std::string::npos);
   EXPECT_NE(
-      error_of(R"({"cmd":"set_pose","x":"1","y":2})").find("set_pose: \"x\" must be a number, got string"),
+      request_error(R"({"cmd":"set_pose","x":1,"y":2,"theta":"north"})").find("\"theta\" must be a number"),
       std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":true})").find("\"y\" must be a number, got boolean true"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":[2]})").find("\"y\" must be a number, got an array"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":2,"theta":"north"})").find("\"theta\" must be a number"),
-            std::string::npos);
 }
 
 TEST(ParseRequest, MissingAndNonFiniteNumbers) {
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","y":2})").find("\"x\" is missing"), std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":2})").find("\"y\" is missing"), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","y":2})").find("\"x\" is missing"), std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":2})").find("\"y\" is missing"), std::string::npos);
   // JSON has no NaN or Infinity literals; an overflowing number must not become inf either.
   EXPECT_FALSE(parse_request(R"({"cmd":"set_pose","x":NaN,"y":2})").ok());
   EXPECT_FALSE(parse_request(R"({"cmd":"set_pose","x":Infinity,"y":2})").ok());
-  const std::string e = error_of(R"({"cmd":"set_pose","x":1e999,"y":2})");
+  const std::string e = request_error(R"({"cmd":"set_pose","x":1e999,"y":2})");
   EXPECT_TRUE(e.find("finite") != std::string::npos || e.find("JSON") != std::string::npos) << e;
 }
 
 TEST(ParseRequest, SigmasMustBePositive) {
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":2,"sigma_xy":0})").find("\"sigma_xy\" must be > 0"),
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":1,"y":2,"sigma_xy":0})").find("\"sigma_xy\" must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":2,"sigma_xy":-1})").find("\"sigma_xy\" must be > 0"),
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":1,"y":2,"sigma_xy":-1})").find("\"sigma_xy\" must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":2,"theta":0,"sigma_theta":0})")
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":1,"y":2,"theta":0,"sigma_theta":0})")
                 .find("\"sigma_theta\" must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"set_pose","x":1,"y":2,"sigma_theta":0.1})").find("without \"theta\""),
+  EXPECT_NE(request_error(R"({"cmd":"set_pose","x":1,"y":2,"sigma_theta":0.1})").find("without \"theta\""),
             std::string::npos);
 }
 
@@ -160,16 +162,16 @@ TEST(ParseRequest, WatchParticlesAndGrid) {
 
 TEST(ParseRequest, WatchBadParticlesOrGridNamesTheField) {
   const std::string range = "watch: \"particles\" must be an integer 0..10000, got ";
-  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":10001})"), range + "10001");
-  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":-1})"), range + "-1");
-  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":99999999999999999999})").find(range), 0u);
-  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":2.5})"), range + "number 2.5");
-  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":"100"})"), range + "string \"100\"");
-  EXPECT_EQ(error_of(R"({"cmd":"watch","particles":true})"), range + "boolean true");
-  EXPECT_NE(
-      error_of(R"({"cmd":"watch","grid":1})").find("watch: \"grid\" must be true or false, got number 1"),
-      std::string::npos);
-  EXPECT_NE(error_of(R"({"cmd":"watch","grid":"yes"})").find("\"grid\""), std::string::npos);
+  EXPECT_EQ(request_error(R"({"cmd":"watch","particles":10001})"), range + "10001");
+  EXPECT_EQ(request_error(R"({"cmd":"watch","particles":-1})"), range + "-1");
+  EXPECT_EQ(request_error(R"({"cmd":"watch","particles":99999999999999999999})").find(range), 0u);
+  EXPECT_EQ(request_error(R"({"cmd":"watch","particles":2.5})"), range + "number 2.5");
+  EXPECT_EQ(request_error(R"({"cmd":"watch","particles":"100"})"), range + "string \"100\"");
+  EXPECT_EQ(request_error(R"({"cmd":"watch","particles":true})"), range + "boolean true");
+  EXPECT_NE(request_error(R"({"cmd":"watch","grid":1})")
+                .find("watch: \"grid\" must be true or false, got number 1"),
+            std::string::npos);
+  EXPECT_NE(request_error(R"({"cmd":"watch","grid":"yes"})").find("\"grid\""), std::string::npos);
 }
 
 TEST(EncodeRequest, WatchV11FieldsOnlyWhenAsked) {

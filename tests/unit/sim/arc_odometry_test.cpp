@@ -8,7 +8,7 @@
 namespace lineloc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+constexpr double kPiArc = std::numbers::pi;
 
 TEST(ArcOdometry, StraightMotionMovesAlongTheHeading) {
   const Pose2 p = integrate_arc({1.0, 2.0, 0.3}, 1.5, 1.5, 0.56);
@@ -26,7 +26,7 @@ TEST(ArcOdometry, OppositeWheelTravelTurnsInPlace) {
 
 TEST(ArcOdometry, OneStepLandsExactlyOnTheCircle) {
   // A quarter circle of radius R around (0, R), started at the origin heading +x, ends at (R, R).
-  const double R = 3.0, b = 0.56, phi = kPi / 2;
+  const double R = 3.0, b = 0.56, phi = kPiArc / 2;
   const Pose2 p = integrate_arc({0, 0, 0}, (R - b / 2) * phi, (R + b / 2) * phi, b);
   EXPECT_NEAR(p.x, R, 1e-12);
   EXPECT_NEAR(p.y, R, 1e-12);
@@ -48,7 +48,7 @@ TEST(ArcOdometry, FullCircleReturnsToTheStart) {
   const double R = 2.0, b = 0.5;
   Pose2 p{5, 5, -0.7};
   const int n = 37;  // uneven steps on purpose
-  const double dphi = 2 * kPi / n;
+  const double dphi = 2 * kPiArc / n;
   for (int i = 0; i < n; ++i) p = integrate_arc(p, (R - b / 2) * dphi, (R + b / 2) * dphi, b);
   EXPECT_NEAR(p.x, 5, 1e-9);
   EXPECT_NEAR(p.y, 5, 1e-9);

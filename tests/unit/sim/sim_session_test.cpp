@@ -18,16 +18,16 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh folder under the test temp dir, removed at the end of the test.
-class TempDir {
+class SessionTempDir {
  public:
-  TempDir() {
+  SessionTempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = fs::path(::testing::TempDir()) /
             ("lineloc_sim_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
-  ~TempDir() { fs::remove_all(path_); }
+  ~SessionTempDir() { fs::remove_all(path_); }
   const fs::path& path() const { return path_; }
 
  private:
@@ -50,7 +50,7 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
   return out;
 }
 
-SimOptions small_options(std::uint64_t seed) {
+SimOptions small_sim_options(std::uint64_t seed) {
   SimOptions o;
   o.seed = seed;
   o.drive.scans = 6;
@@ -67,23 +67,23 @@ fs::path simulate(const SimOptions& o, const fs::path& out) {
 }
 
 TEST(SimSession, SameSeedGivesByteIdenticalSessions) {
-  TempDir tmp;
-  const auto a = contents(simulate(small_options(7), tmp.path() / "a"));
-  const auto b = contents(simulate(small_options(7), tmp.path() / "b"));
+  SessionTempDir tmp;
+  const auto a = contents(simulate(small_sim_options(7), tmp.path() / "a"));
+  const auto b = contents(simulate(small_sim_options(7), tmp.path() / "b"));
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, bytes] : a) EXPECT_TRUE(b.at(name) == bytes) << name;
   for (const char* f : {"session.yaml", "map.yaml", "world.yaml", "trees.txt", "odometry.tum",
                         "groundtruth.tum", "scans.txt", "truth.yaml", "scans/0000.ply", "scans/0005.ply"}) {
     EXPECT_TRUE(a.count(f)) << f;
   }
-  const auto c = contents(simulate(small_options(8), tmp.path() / "c"));
+  const auto c = contents(simulate(small_sim_options(8), tmp.path() / "c"));
   EXPECT_NE(a.at("odometry.tum"), c.at("odometry.tum"));
   EXPECT_NE(a.at("scans/0000.ply"), c.at("scans/0000.ply"));
 }
 
 TEST(SimSession, LoadsAsASessionWithANoisyInitialPose) {
-  TempDir tmp;
-  const fs::path dir = simulate(small_options(3), tmp.path() / "s");
+  SessionTempDir tmp;
+  const fs::path dir = simulate(small_sim_options(3), tmp.path() / "s");
   auto session = load_session(dir);
   ASSERT_TRUE(session) << session.error().message;
   ASSERT_EQ(session->scans.size(), 6u);
@@ -109,10 +109,10 @@ TEST(SimSession, LoadsAsASessionWithANoisyInitialPose) {
 }
 
 TEST(SimSession, NoClassifierChangesOnlyTheBuildingField) {
-  TempDir tmp;
-  SimOptions off = small_options(5);
+  SessionTempDir tmp;
+  SimOptions off = small_sim_options(5);
   off.write_classifier = false;
-  const auto a = contents(simulate(small_options(5), tmp.path() / "a"));
+  const auto a = contents(simulate(small_sim_options(5), tmp.path() / "a"));
   const auto b = contents(simulate(off, tmp.path() / "b"));
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, bytes] : a) {
@@ -135,10 +135,10 @@ TEST(SimSession, NoClassifierChangesOnlyTheBuildingField) {
 }
 
 TEST(SimSession, GlobalDropsOnlyTheInitialPose) {
-  TempDir tmp;
-  SimOptions global = small_options(6);
+  SessionTempDir tmp;
+  SimOptions global = small_sim_options(6);
   global.global = true;
-  const auto a = contents(simulate(small_options(6), tmp.path() / "a"));
+  const auto a = contents(simulate(small_sim_options(6), tmp.path() / "a"));
   const auto b = contents(simulate(global, tmp.path() / "b"));
   for (const auto& [name, bytes] : a) {
     if (name == "session.yaml") continue;
@@ -149,10 +149,10 @@ TEST(SimSession, GlobalDropsOnlyTheInitialPose) {
 }
 
 TEST(SimSession, KidnapLeavesEverythingBeforeItUnchanged) {
-  TempDir tmp;
-  SimOptions kidnapped = small_options(9);
+  SessionTempDir tmp;
+  SimOptions kidnapped = small_sim_options(9);
   kidnapped.drive.kidnap_before_scan = 3;
-  const auto a = contents(simulate(small_options(9), tmp.path() / "a"));
+  const auto a = contents(simulate(small_sim_options(9), tmp.path() / "a"));
   const auto b = contents(simulate(kidnapped, tmp.path() / "b"));
   for (int i = 0; i < 3; ++i) {
     const std::string name = "scans/000" + std::to_string(i) + ".ply";
@@ -171,11 +171,11 @@ TEST(SimSession, KidnapLeavesEverythingBeforeItUnchanged) {
 }
 
 TEST(SimSession, RefusesANonEmptyFolderUnlessForced) {
-  TempDir tmp;
+  SessionTempDir tmp;
   const fs::path out = tmp.path() / "s";
   fs::create_directories(out);
   std::ofstream(out / "keep.txt") << "x";
-  auto session = plan_session(make_block_map({}), small_options(1));
+  auto session = plan_session(make_block_map({}), small_sim_options(1));
   ASSERT_TRUE(session);
   auto refused = write_simulated_session(*session, out, false);
   ASSERT_FALSE(refused);

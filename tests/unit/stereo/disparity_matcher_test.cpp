@@ -24,7 +24,7 @@ void shifted_pair(int d, cv::Mat& left, cv::Mat& right) {
   right = t(cv::Rect(d, 0, 320, 160)).clone();
 }
 
-DisparityOptions small_options() {
+DisparityOptions small_disparity_options() {
   DisparityOptions o;
   o.num_disparities = 32;
   return o;
@@ -33,7 +33,7 @@ DisparityOptions small_options() {
 TEST(DisparityMatcher, RecoversAKnownShift) {
   cv::Mat left, right;
   shifted_pair(11, left, right);
-  auto m = DisparityMatcher::create(small_options());
+  auto m = DisparityMatcher::create(small_disparity_options());
   ASSERT_TRUE(m.ok()) << m.error().message;
   cv::Mat measured, filled;
   ASSERT_TRUE(m->compute(left, right, measured, &filled).ok());
@@ -65,7 +65,7 @@ TEST(DisparityMatcher, UnmatchablePatchStaysInvalid) {
   shifted_pair(11, left, right);
   // What the left view sees at x 150..209 is replaced by something else in the right view (at x - 11).
   texture(60, 60, 99).copyTo(right(cv::Rect(139, 50, 60, 60)));
-  auto m = DisparityMatcher::create(small_options());
+  auto m = DisparityMatcher::create(small_disparity_options());
   ASSERT_TRUE(m.ok());
   cv::Mat measured;
   ASSERT_TRUE(m->compute(left, right, measured).ok());
@@ -82,7 +82,7 @@ TEST(DisparityMatcher, UnmatchablePatchStaysInvalid) {
 }
 
 TEST(DisparityMatcher, RejectsMismatchedViewsAndBadOptions) {
-  auto m = DisparityMatcher::create(small_options());
+  auto m = DisparityMatcher::create(small_disparity_options());
   ASSERT_TRUE(m.ok());
   cv::Mat a(100, 200, CV_8UC1, cv::Scalar(0)), b(100, 201, CV_8UC1, cv::Scalar(0)), out;
   EXPECT_FALSE(m->compute(a, b, out).ok());
@@ -106,7 +106,7 @@ TEST(DisparityMatcher, RejectsMismatchedViewsAndBadOptions) {
 TEST(DisparityMatcher, WlsVariantMeasuresTheShiftToo) {
   cv::Mat left, right;
   shifted_pair(9, left, right);
-  DisparityOptions o = small_options();
+  DisparityOptions o = small_disparity_options();
   o.wls = true;
   auto m = DisparityMatcher::create(o);
   ASSERT_TRUE(m.ok());

@@ -9,7 +9,7 @@
 namespace lineloc {
 namespace {
 
-std::filesystem::path temp_file(const std::string& name) {
+std::filesystem::path pfm_temp_file(const std::string& name) {
   return std::filesystem::path(::testing::TempDir()) / name;
 }
 
@@ -23,7 +23,7 @@ TEST(Pfm, RoundTripKeepsValuesInfAndRowOrder) {
     for (int x = 0; x < 4; ++x) d.at<float>(y, x) = static_cast<float>(y * 10 + x) + 0.25f;
   }
   d.at<float>(0, 1) = std::numeric_limits<float>::infinity();
-  const auto path = temp_file("roundtrip.pfm");
+  const auto path = pfm_temp_file("roundtrip.pfm");
   ASSERT_TRUE(write_pfm(path, d).ok());
   auto back = read_pfm(path);
   ASSERT_TRUE(back.ok()) << back.error().message;
@@ -50,7 +50,7 @@ TEST(Pfm, ReadsBigEndianFiles) {
     std::memcpy(&u, &v, 4);
     for (int shift = 24; shift >= 0; shift -= 8) bytes.push_back(static_cast<char>((u >> shift) & 0xff));
   }
-  const auto path = temp_file("big.pfm");
+  const auto path = pfm_temp_file("big.pfm");
   write_bytes(path, bytes);
   auto d = read_pfm(path);
   ASSERT_TRUE(d.ok()) << d.error().message;
@@ -60,7 +60,7 @@ TEST(Pfm, ReadsBigEndianFiles) {
 
 TEST(Pfm, MalformedFilesAreErrorsNamingTheProblem) {
   auto expect_error = [](const std::string& name, const std::string& bytes, const std::string& fragment) {
-    const auto path = temp_file(name);
+    const auto path = pfm_temp_file(name);
     write_bytes(path, bytes);
     auto d = read_pfm(path);
     ASSERT_FALSE(d.ok()) << name;
@@ -74,15 +74,15 @@ TEST(Pfm, MalformedFilesAreErrorsNamingTheProblem) {
   expect_error("scale.pfm", "Pf\n2 2\nabc\n", "not a number");
   expect_error("zero.pfm", "Pf\n2 2\n0\n", "non-zero");
   expect_error("short.pfm", std::string("Pf\n2 2\n-1.0\n") + std::string(12, '\0'), "truncated");
-  auto missing = read_pfm(temp_file("does_not_exist.pfm"));
+  auto missing = read_pfm(pfm_temp_file("does_not_exist.pfm"));
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos);
 }
 
 TEST(Pfm, WriteRejectsNonFloatImages) {
   cv::Mat u8(2, 2, CV_8UC1, cv::Scalar(1));
-  EXPECT_FALSE(write_pfm(temp_file("u8.pfm"), u8).ok());
-  EXPECT_FALSE(write_pfm(temp_file("no/such/dir/x.pfm"), cv::Mat(2, 2, CV_32FC1, cv::Scalar(1))).ok());
+  EXPECT_FALSE(write_pfm(pfm_temp_file("u8.pfm"), u8).ok());
+  EXPECT_FALSE(write_pfm(pfm_temp_file("no/such/dir/x.pfm"), cv::Mat(2, 2, CV_32FC1, cv::Scalar(1))).ok());
 }
 
 }  // namespace

@@ -8,18 +8,18 @@
 namespace lineloc {
 namespace {
 
-Result<StereoOptions> parse(const std::string& text) {
+Result<StereoOptions> parse_stereo_options(const std::string& text) {
   return stereo_options_from_yaml(YAML::Load(text)["stereo"], "test.yaml");
 }
 
-void expect_error(const std::string& text, const std::string& fragment) {
-  auto o = parse(text);
+void expect_stereo_error(const std::string& text, const std::string& fragment) {
+  auto o = parse_stereo_options(text);
   ASSERT_FALSE(o.ok()) << text;
   EXPECT_NE(o.error().message.find(fragment), std::string::npos) << o.error().message;
 }
 
 TEST(StereoOptionsYaml, AbsentSectionGivesValidOutdoorDefaults) {
-  auto o = parse("other: 1\n");
+  auto o = parse_stereo_options("other: 1\n");
   ASSERT_TRUE(o.ok());
   EXPECT_EQ(o->scale, 0.5);
   EXPECT_EQ(o->disparity.num_disparities, 64);
@@ -28,7 +28,7 @@ TEST(StereoOptionsYaml, AbsentSectionGivesValidOutdoorDefaults) {
 }
 
 TEST(StereoOptionsYaml, ReadsEveryGroup) {
-  auto o = parse(
+  auto o = parse_stereo_options(
       "stereo:\n  scale: 1.0\n  disparity: {mode: hh, num_disparities: 128, block_size: 7, wls: true, "
       "wls_lambda: 4000}\n  reprojection: {min_range: 3, max_range: 25, stride: 2}\n");
   ASSERT_TRUE(o.ok()) << o.error().message;
@@ -43,17 +43,18 @@ TEST(StereoOptionsYaml, ReadsEveryGroup) {
 }
 
 TEST(StereoOptionsYaml, ErrorsNameTheLineAndKeyPath) {
-  expect_error("stereo:\n  disparity:\n    blok_size: 5\n",
-               "test.yaml:3: stereo.disparity.blok_size: unknown key");
-  expect_error("stereo:\n  colour: true\n", "stereo.colour: unknown key");
-  expect_error("stereo:\n  disparity: {block_size: five}\n",
-               "stereo.disparity.block_size: 'five' is not a valid");
-  expect_error("stereo:\n  disparity: {mode: bm}\n", "unknown mode 'bm'");
-  expect_error("stereo:\n  disparity: {num_disparities: 50}\n", "stereo.disparity.num_disparities");
-  expect_error("stereo:\n  scale: 0.3\n", "stereo.scale");
-  expect_error("stereo:\n  reprojection: {min_range: 5, max_range: 4}\n", "stereo.reprojection.max_range");
-  expect_error("stereo:\n  disparity: [1, 2]\n", "stereo.disparity: expected a mapping");
-  expect_error("stereo:\n  scale: [1]\n", "stereo.scale: expected a scalar");
+  expect_stereo_error("stereo:\n  disparity:\n    blok_size: 5\n",
+                      "test.yaml:3: stereo.disparity.blok_size: unknown key");
+  expect_stereo_error("stereo:\n  colour: true\n", "stereo.colour: unknown key");
+  expect_stereo_error("stereo:\n  disparity: {block_size: five}\n",
+                      "stereo.disparity.block_size: 'five' is not a valid");
+  expect_stereo_error("stereo:\n  disparity: {mode: bm}\n", "unknown mode 'bm'");
+  expect_stereo_error("stereo:\n  disparity: {num_disparities: 50}\n", "stereo.disparity.num_disparities");
+  expect_stereo_error("stereo:\n  scale: 0.3\n", "stereo.scale");
+  expect_stereo_error("stereo:\n  reprojection: {min_range: 5, max_range: 4}\n",
+                      "stereo.reprojection.max_range");
+  expect_stereo_error("stereo:\n  disparity: [1, 2]\n", "stereo.disparity: expected a mapping");
+  expect_stereo_error("stereo:\n  scale: [1]\n", "stereo.scale: expected a scalar");
 }
 
 TEST(StereoOptionsYaml, FileErrors) {

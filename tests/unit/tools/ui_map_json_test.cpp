@@ -5,7 +5,7 @@
 namespace lineloc::tools::ui {
 namespace {
 
-LineMap sample_map() {
+LineMap ui_sample_map() {
   LineMap map;
   map.origin = GeoOrigin{-12.05, -77.08};
   map.segments.push_back(Segment{{0, 0}, {3, 4}});
@@ -21,7 +21,7 @@ LineMap sample_map() {
 }
 
 TEST(UiMapJson, TheContractsShapeWithOptionalFieldsOnlyWhenSet) {
-  const OrderedJson j = map_to_json(sample_map());
+  const OrderedJson j = map_to_json(ui_sample_map());
   EXPECT_EQ(j["lineloc_map"], 1);
   EXPECT_EQ(j["origin"]["lat"], -12.05);
   EXPECT_EQ(j["segments"][0], OrderedJson({0.0, 0.0, 3.0, 4.0}));
@@ -34,7 +34,7 @@ TEST(UiMapJson, TheContractsShapeWithOptionalFieldsOnlyWhenSet) {
 }
 
 TEST(UiMapJson, ItsJsonIsMapV1ForTheCoreParser) {
-  const LineMap map = sample_map();
+  const LineMap map = ui_sample_map();
   auto parsed = parse_map_body(map_to_json(map).dump());
   ASSERT_TRUE(std::holds_alternative<MapBody>(parsed)) << std::get<BodyError>(parsed).message;
   const LineMap& back = std::get<MapBody>(parsed).map;

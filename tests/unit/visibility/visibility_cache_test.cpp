@@ -29,7 +29,7 @@ void add_rectangle(TestMap& map, const Vec2& lo, const Vec2& hi) {
 
 // City blocks 55 m square on a 70 m pitch; each block is split into terraced houses (shared walls), some
 // set back from the street, some left out (yards), so shadows and gaps vary.
-TestMap synthetic_city(std::uint32_t seed, int blocks) {
+TestMap random_city(std::uint32_t seed, int blocks) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0, 1);
   TestMap map;
@@ -163,7 +163,7 @@ void expect_within_stated_bounds(const CacheError& err) {
 }
 
 TEST(VisibilityCache, ErrorOnASyntheticCityIsWithinTheStatedBound) {
-  expect_within_stated_bounds(measure(synthetic_city(7, 6), 400, 1));
+  expect_within_stated_bounds(measure(random_city(7, 6), 400, 1));
 }
 
 TEST(VisibilityCache, ErrorOnTheCampusMapIsWithinTheStatedBound) {
@@ -189,7 +189,7 @@ TEST(VisibilityCache, ErrorOnTheCampusMapIsWithinTheStatedBound) {
 }
 
 TEST(VisibilityCache, AnswersWithTheCellCentresInflatedView) {
-  const TestMap map = synthetic_city(3, 2);
+  const TestMap map = random_city(3, 2);
   const SegmentIndex index = SegmentIndex::build(map.walls).value();
   VisibilityCache cache = VisibilityCache::create(index, kRange, {.cell_size = 1.0}).value();
   EXPECT_DOUBLE_EQ(cache.lookup_range(), kRange + std::sqrt(0.5));
@@ -224,7 +224,7 @@ TEST(VisibilityCache, QueryAcrossAWallFromItsCellCentreIsExact) {
 }
 
 TEST(VisibilityCache, EvictsLeastRecentlyUsedAndStaysBounded) {
-  const TestMap map = synthetic_city(5, 3);
+  const TestMap map = random_city(5, 3);
   const SegmentIndex index = SegmentIndex::build(map.walls).value();
   VisibilityCache cache =
       VisibilityCache::create(index, kRange, {.cell_size = 0.5, .max_entries = 8}).value();

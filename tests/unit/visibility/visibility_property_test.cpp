@@ -72,7 +72,7 @@ struct Tally {
   int queries = 0;
 };
 
-std::string describe(const std::vector<Segment>& walls, const Vec2& v, double range) {
+std::string describe_case(const std::vector<Segment>& walls, const Vec2& v, double range) {
   std::ostringstream os;
   os.precision(17);
   os << "viewpoint (" << v.x() << ", " << v.y() << ") range " << range << " walls:";
@@ -99,7 +99,7 @@ void check_query(const std::vector<Segment>& walls, const Vec2& v, double range,
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const VisiblePiece& p = pieces[i];
     ASSERT_LT(p.segment, walls.size());
-    ASSERT_TRUE(0 <= p.t0 && p.t0 < p.t1 && p.t1 <= 1) << describe(walls, v, range);
+    ASSERT_TRUE(0 <= p.t0 && p.t0 < p.t1 && p.t1 <= 1) << describe_case(walls, v, range);
     if (i > 0) {
       ASSERT_LE(pieces[i - 1].segment, p.segment);
       if (pieces[i - 1].segment == p.segment) {
@@ -128,14 +128,14 @@ void check_query(const std::vector<Segment>& walls, const Vec2& v, double range,
       const bool stable = reference_visible(plain, w, t - dt, pv, range) == expected &&
                           reference_visible(plain, w, t + dt, pv, range) == expected;
       ASSERT_FALSE(stable) << "wall " << w << " t " << t << " reference says " << expected << "; "
-                           << describe(walls, v, range);
+                           << describe_case(walls, v, range);
       ++tally.excused;
     }
     reference_length += len * seen / kSamplesPerWall;
     // Midpoint rule: only cells holding a boundary of the visible set err, by at most one cell each.
     length_bound += 2.0 * std::max(1, pieces_per_wall[w]) * len / kSamplesPerWall;
   }
-  ASSERT_NEAR(algorithm_length, reference_length, length_bound) << describe(walls, v, range);
+  ASSERT_NEAR(algorithm_length, reference_length, length_bound) << describe_case(walls, v, range);
 }
 
 Vec2 lattice(std::mt19937& rng, int n) {

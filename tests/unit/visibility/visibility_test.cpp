@@ -8,8 +8,9 @@
 namespace lineloc {
 namespace {
 
-struct Scene {
-  explicit Scene(std::vector<Segment> w) : walls(std::move(w)), index(SegmentIndex::build(walls).value()) {}
+struct VisibilityScene {
+  explicit VisibilityScene(std::vector<Segment> w)
+      : walls(std::move(w)), index(SegmentIndex::build(walls).value()) {}
   std::vector<VisiblePiece> from(const Vec2& v, double range) {
     return visible_segments(index, walls, v, range, workspace);
   }
@@ -42,7 +43,7 @@ void expect_whole(const std::vector<VisiblePiece>& pieces, std::uint32_t wall) {
 constexpr double kTol = 1e-12;
 
 TEST(Visibility, WallBehindAWallIsHidden) {
-  Scene scene({{{5, -1}, {5, 1}}, {{10, -1}, {10, 1}}});
+  VisibilityScene scene({{{5, -1}, {5, 1}}, {{10, -1}, {10, 1}}});
   const auto seen = scene.from({0, 0}, 100);
   ASSERT_EQ(seen.size(), 1u);
   expect_whole(seen, 0);
@@ -52,7 +53,7 @@ TEST(Visibility, WallBehindAWallIsHidden) {
 
 TEST(Visibility, PartlyOccludedWallShowsTheUncoveredPart) {
   // The front wall covers angles [0, atan(2/5)], which hides y in [0, 4] at x = 10.
-  Scene scene({{{5, 0}, {5, 2}}, {{10, -2}, {10, 6}}});
+  VisibilityScene scene({{{5, 0}, {5, 2}}, {{10, -2}, {10, 6}}});
   const auto seen = scene.from({0, 0}, 100);
   expect_whole(seen, 0);
   std::vector<VisiblePiece> back;
@@ -68,7 +69,7 @@ TEST(Visibility, PartlyOccludedWallShowsTheUncoveredPart) {
 }
 
 TEST(Visibility, RangeClipsWallsToTheDisc) {
-  Scene scene({{{3, -10}, {3, 10}}, {{20, -1}, {20, 1}}});
+  VisibilityScene scene({{{3, -10}, {3, 10}}, {{20, -1}, {20, 1}}});
   const VisiblePiece p = only_piece(scene.from({0, 0}, 5), 0);
   EXPECT_NEAR((p.a - Vec2(3, -4)).norm(), 0, kTol);
   EXPECT_NEAR((p.b - Vec2(3, 4)).norm(), 0, kTol);
@@ -81,39 +82,40 @@ TEST(Visibility, RangeClipsWallsToTheDisc) {
 
 TEST(Visibility, WallThroughTheViewpointIsNeitherSeenNorHiding) {
   // Wall 0 passes through the viewpoint; wall 1 crosses it behind the viewpoint's left.
-  Scene scene({{{-5, 0}, {5, 0}}, {{-3, -3}, {-3, 3}}});
+  VisibilityScene scene({{{-5, 0}, {5, 0}}, {{-3, -3}, {-3, 3}}});
   const auto seen = scene.from({0, 0}, 100);
   EXPECT_FALSE(sees(seen, 0));
   expect_whole(seen, 1);  // split at the crossing and across the -x direction, merged back
 }
 
 TEST(Visibility, WallEndingAtTheViewpointIsNeitherSeenNorHiding) {
-  Scene scene({{{0, 0}, {4, 4}}, {{6, 0}, {0, 6}}});
+  VisibilityScene scene({{{0, 0}, {4, 4}}, {{6, 0}, {0, 6}}});
   const auto seen = scene.from({0, 0}, 100);
   EXPECT_FALSE(sees(seen, 0));
   expect_whole(seen, 1);
 }
 
 TEST(Visibility, RadiallyAlignedWallOccludesNothing) {
-  Scene scene({{{2, 0}, {5, 0}}, {{8, -1}, {8, 1}}});
+  VisibilityScene scene({{{2, 0}, {5, 0}}, {{8, -1}, {8, 1}}});
   const auto seen = scene.from({0, 0}, 100);
   EXPECT_FALSE(sees(seen, 0));
   expect_whole(seen, 1);
 }
 
 TEST(Visibility, ViewpointInsideARoomSeesOnlyTheRoom) {
-  Scene scene({{{-2, -2}, {2, -2}},
-               {{2, -2}, {2, 2}},
-               {{2, 2}, {-2, 2}},
-               {{-2, 2}, {-2, -2}},
-               {{10, -50}, {10, 50}}});
+  VisibilityScene scene({{{-2, -2}, {2, -2}},
+                         {{2, -2}, {2, 2}},
+                         {{2, 2}, {-2, 2}},
+                         {{-2, 2}, {-2, -2}},
+                         {{10, -50}, {10, 50}}});
   const auto seen = scene.from({0.5, -0.3}, 100);
   ASSERT_EQ(seen.size(), 4u);
   for (std::uint32_t w = 0; w < 4; ++w) expect_whole(seen, w);
 }
 
 TEST(Visibility, ViewpointOnACornerSeesTheOtherWallsButNotItsOwn) {
-  Scene scene({{{0, 0}, {4, 0}}, {{4, 0}, {4, 4}}, {{4, 4}, {0, 4}}, {{0, 4}, {0, 0}}, {{-3, -5}, {-3, 5}}});
+  VisibilityScene scene(
+      {{{0, 0}, {4, 0}}, {{4, 0}, {4, 4}}, {{4, 4}, {0, 4}}, {{0, 4}, {0, 0}}, {{-3, -5}, {-3, 5}}});
   const auto seen = scene.from({0, 0}, 100);
   EXPECT_FALSE(sees(seen, 0));
   EXPECT_FALSE(sees(seen, 3));
@@ -124,7 +126,7 @@ TEST(Visibility, ViewpointOnACornerSeesTheOtherWallsButNotItsOwn) {
 
 TEST(Visibility, ViewpointOnAWallInteriorSeesBothSides) {
   // On the bottom wall of a room: that wall is radial; the room and the street below are both in view.
-  Scene scene(
+  VisibilityScene scene(
       {{{0, 0}, {4, 0}}, {{4, 0}, {4, 4}}, {{4, 4}, {0, 4}}, {{0, 4}, {0, 0}}, {{-10, -3}, {10, -3}}});
   const auto seen = scene.from({2, 0}, 100);
   EXPECT_FALSE(sees(seen, 0));
@@ -132,13 +134,14 @@ TEST(Visibility, ViewpointOnAWallInteriorSeesBothSides) {
 }
 
 TEST(Visibility, CollinearOverlappingWallsAreBothVisible) {
-  Scene scene({{{5, -2}, {5, 2}}, {{5, 0}, {5, 4}}, {{5, 2}, {5, -2}}});  // the third duplicates the first
+  VisibilityScene scene(
+      {{{5, -2}, {5, 2}}, {{5, 0}, {5, 4}}, {{5, 2}, {5, -2}}});  // the third duplicates the first
   const auto seen = scene.from({0, 0}, 100);
   for (std::uint32_t w = 0; w < 3; ++w) expect_whole(seen, w);
 }
 
 TEST(Visibility, CrossingWallsHideEachOtherBeyondTheCrossing) {
-  Scene scene({{{4, -2}, {8, 2}}, {{4, 2}, {8, -2}}});
+  VisibilityScene scene({{{4, -2}, {8, 2}}, {{4, 2}, {8, -2}}});
   const auto seen = scene.from({0, 0}, 100);
   const VisiblePiece a = only_piece(seen, 0), b = only_piece(seen, 1);
   EXPECT_EQ(a.t0, 0.0);
@@ -148,14 +151,15 @@ TEST(Visibility, CrossingWallsHideEachOtherBeyondTheCrossing) {
 }
 
 TEST(Visibility, WallAcrossTheMinusXDirectionIsOnePiece) {
-  Scene scene({{{-5, -1}, {-5, 1}}, {{-9, 1}, {-9, -1}}, {{-5, 0}, {-7, 0}}});  // + a radial wall on the cut
+  VisibilityScene scene(
+      {{{-5, -1}, {-5, 1}}, {{-9, 1}, {-9, -1}}, {{-5, 0}, {-7, 0}}});  // + a radial wall on the cut
   const auto seen = scene.from({0, 0}, 100);
   ASSERT_EQ(seen.size(), 1u);
   expect_whole(seen, 0);
 }
 
 TEST(Visibility, ConvexCornerHidesWhatIsBehindIt) {
-  Scene scene({{{4, -2}, {6, 0}}, {{6, 0}, {4, 2}}, {{10, -3}, {10, 3}}});
+  VisibilityScene scene({{{4, -2}, {6, 0}}, {{6, 0}, {4, 2}}, {{10, -3}, {10, 3}}});
   const auto seen = scene.from({0, 0}, 100);
   expect_whole(seen, 0);
   expect_whole(seen, 1);
@@ -165,7 +169,7 @@ TEST(Visibility, ConvexCornerHidesWhatIsBehindIt) {
 TEST(Visibility, TJunctionHidesThePartBehindTheStem) {
   // Stem 1 ends on wall 0 at (8, 1) and spans the angles atan(1/8) .. atan(3/6) from the origin, so it
   // hides wall 0 for y in [1, 4].
-  Scene scene({{{8, -2}, {8, 6}}, {{8, 1}, {6, 3}}});
+  VisibilityScene scene({{{8, -2}, {8, 6}}, {{8, 1}, {6, 3}}});
   const auto seen = scene.from({0, 0}, 100);
   expect_whole(seen, 1);
   std::vector<VisiblePiece> wall;
@@ -177,7 +181,7 @@ TEST(Visibility, TJunctionHidesThePartBehindTheStem) {
 }
 
 TEST(Visibility, InvalidQueriesSeeNothing) {
-  Scene scene({{{5, -1}, {5, 1}}});
+  VisibilityScene scene({{{5, -1}, {5, 1}}});
   EXPECT_TRUE(scene.from({0, 0}, 0).empty());
   EXPECT_TRUE(scene.from({0, 0}, -1).empty());
   EXPECT_TRUE(scene.from({0, 0}, std::nan("")).empty());
@@ -190,7 +194,7 @@ TEST(Visibility, InvalidQueriesSeeNothing) {
 TEST(Visibility, RepeatedQueriesReuseTheOutputBuffer) {
   std::vector<Segment> walls;
   for (int i = 0; i < 50; ++i) walls.push_back({{10.0 + i, -5.0 - i}, {10.0 + i, 5.0 + i}});
-  Scene scene(walls);
+  VisibilityScene scene(walls);
   std::vector<VisiblePiece> out;
   visible_segments(scene.index, scene.walls, {0, 0}, 1000, scene.workspace, out);
   const VisiblePiece* data = out.data();

@@ -16,7 +16,7 @@ namespace {
 using ::lineloc::testing::drop_capability_on_this_thread;
 using ::lineloc::testing::on_new_thread;
 
-std::string thread_name() {
+std::string current_thread_name() {
   char name[16] = {};
   pthread_getname_np(pthread_self(), name, sizeof name);
   return name;
@@ -56,12 +56,12 @@ TEST(ApplyThreadOptions, NamesTheThreadCutToTheKernelLimit) {
   std::string name, long_name;
   on_new_thread([&] {
     notes = apply_thread_options("camera", {});
-    name = thread_name();
+    name = current_thread_name();
   });
   on_new_thread([&] {
     auto more = apply_thread_options("localization-worker", {});
     notes.insert(notes.end(), more.begin(), more.end());
-    long_name = thread_name();
+    long_name = current_thread_name();
   });
   EXPECT_TRUE(notes.empty()) << notes.front();
   EXPECT_EQ(name, "camera");

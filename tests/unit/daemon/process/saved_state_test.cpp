@@ -9,7 +9,7 @@
 namespace lineloc::daemon {
 namespace {
 
-SavedState example() {
+SavedState example_state() {
   SavedState s;
   s.x = 12.5;
   s.y = -3.25;
@@ -27,9 +27,9 @@ std::string decode_error(const std::string& text) {
   return s.ok() ? "" : s.error().message;
 }
 
-// The example's JSON with `from` replaced by `to` (for one broken field per test).
+// The example state's JSON with `from` replaced by `to` (for one broken field per test).
 std::string example_with(const std::string& from, const std::string& to) {
-  std::string text = encode_saved_state(example());
+  std::string text = encode_saved_state(example_state());
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from << " not in " << text;
   if (at != std::string::npos) text.replace(at, from.size(), to);
@@ -37,12 +37,12 @@ std::string example_with(const std::string& from, const std::string& to) {
 }
 
 TEST(SavedState, RoundTripsExactly) {
-  const std::string text = encode_saved_state(example());
+  const std::string text = encode_saved_state(example_state());
   EXPECT_EQ(text.back(), '\n');
   auto back = decode_saved_state(text, "state.json");
   ASSERT_TRUE(back.ok()) << back.error().message;
   const SavedState& s = *back;
-  const SavedState e = example();
+  const SavedState e = example_state();
   EXPECT_EQ(s.x, e.x);
   EXPECT_EQ(s.y, e.y);
   EXPECT_EQ(s.theta, e.theta);
@@ -56,7 +56,7 @@ TEST(SavedState, RoundTripsExactly) {
 
 TEST(SavedState, CorruptTextIsAnErrorNamingTheFile) {
   EXPECT_EQ(decode_error(""), "state.json: not valid JSON (corrupt or truncated)");
-  const std::string whole = encode_saved_state(example());
+  const std::string whole = encode_saved_state(example_state());
   EXPECT_EQ(decode_error(whole.substr(0, whole.size() / 2)),
             "state.json: not valid JSON (corrupt or truncated)");
   EXPECT_EQ(decode_error("[1, 2]"), "state.json: not a JSON object");
@@ -95,20 +95,20 @@ TEST(SavedState, UnknownKeysAreIgnored) {
 }
 
 TEST(SavedState, ValidationNamesANonFiniteField) {
-  SavedState s = example();
+  SavedState s = example_state();
   EXPECT_TRUE(validate_saved_state(s).ok());
   s.y = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(validate_saved_state(s).error().message, "pose.y is NaN");
-  s = example();
+  s = example_state();
   s.cov[4] = std::numeric_limits<double>::infinity();
   EXPECT_EQ(validate_saved_state(s).error().message, "covariance[4] is not finite");
-  s = example();
+  s = example_state();
   s.map.digest.clear();
   EXPECT_EQ(validate_saved_state(s).error().message, "map: path and digest are required");
 }
 
 TEST(CheckSameMap, RefusesAnotherOrAnEditedMap) {
-  const SavedState s = example();
+  const SavedState s = example_state();
   EXPECT_TRUE(check_same_map(s, s.map, "state.json").ok());
   EXPECT_TRUE(check_same_map(s, {"/elsewhere/campus.yaml", s.map.digest}, "state.json").ok())
       << "the same map moved is still the same map";

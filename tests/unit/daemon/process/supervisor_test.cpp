@@ -12,7 +12,7 @@ namespace lineloc::daemon {
 namespace {
 
 using ::lineloc::testing::kSecond;
-using Messages = std::vector<std::string>;
+using SupervisorMessages = std::vector<std::string>;
 
 TEST(Supervisor, SendsTheKeepAliveAtHalfTheIntervalWhileEveryThreadBeats) {
   testing::NotifySocket socket;
@@ -27,7 +27,7 @@ TEST(Supervisor, SendsTheKeepAliveAtHalfTheIntervalWhileEveryThreadBeats) {
   SupervisorTick first = supervisor.tick(0);
   EXPECT_TRUE(first.watchdog_sent);
   EXPECT_TRUE(first.notify.ok()) << first.notify.error().message;
-  EXPECT_EQ(socket.take(), Messages{"WATCHDOG=1"});
+  EXPECT_EQ(socket.take(), SupervisorMessages{"WATCHDOG=1"});
 
   camera->beat(kSecond / 2);
   EXPECT_FALSE(supervisor.tick(kSecond / 2).watchdog_sent) << "not due before half the interval";
@@ -35,7 +35,7 @@ TEST(Supervisor, SendsTheKeepAliveAtHalfTheIntervalWhileEveryThreadBeats) {
 
   camera->beat(kSecond);
   EXPECT_TRUE(supervisor.tick(kSecond).watchdog_sent);
-  EXPECT_EQ(socket.take(), Messages{"WATCHDOG=1"});
+  EXPECT_EQ(socket.take(), SupervisorMessages{"WATCHDOG=1"});
 }
 
 TEST(Supervisor, WithholdsTheKeepAliveWhileAThreadIsStale) {
@@ -71,7 +71,7 @@ TEST(Supervisor, WithholdsTheKeepAliveWhileAThreadIsStale) {
   EXPECT_TRUE(recovered.watchdog_sent);
   EXPECT_TRUE(recovered.stale_changed);
   EXPECT_TRUE(recovered.stale.empty());
-  EXPECT_EQ(socket.take(), Messages{"WATCHDOG=1"});
+  EXPECT_EQ(socket.take(), SupervisorMessages{"WATCHDOG=1"});
 }
 
 TEST(Supervisor, ARetiredThreadDoesNotHoldTheWatchdogBack) {
@@ -84,7 +84,7 @@ TEST(Supervisor, ARetiredThreadDoesNotHoldTheWatchdogBack) {
   camera->retire();
   Supervisor supervisor(notifier, heartbeats, 2 * kSecond);
   EXPECT_TRUE(supervisor.tick(10 * kSecond).watchdog_sent);
-  EXPECT_EQ(socket.take(), Messages{"WATCHDOG=1"});
+  EXPECT_EQ(socket.take(), SupervisorMessages{"WATCHDOG=1"});
 }
 
 TEST(Supervisor, WithoutAWatchdogItOnlyReportsStaleThreads) {
