@@ -33,6 +33,9 @@ endif()
 if(LINELOC_SANITIZE)
   add_compile_options(-fsanitize=${LINELOC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${LINELOC_SANITIZE})
+  # GCC 12's -Wmaybe-uninitialized misfires on instrumented code (inside std::regex's std::function at -O1
+  # under ASan); the plain optimized build keeps the warning.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 if(CMAKE_BUILD_TYPE MATCHES "Rel")
   add_compile_options(-O2)
