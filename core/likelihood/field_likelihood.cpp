@@ -128,6 +128,27 @@ void FieldLikelihood::append_free_cells(const ScanSamples& samples, PreparedScan
   }
 }
 
+PreparedScan merge_prepared(std::span<const PreparedScan> parts, std::span<const Pose2> frames) {
+  PreparedScan out;
+  double total = 0;
+  for (size_t k = 0; k < parts.size() && k < frames.size(); ++k) {
+    const PreparedScan& part = parts[k];
+    const double c = std::cos(frames[k].theta), s = std::sin(frames[k].theta);
+    const int row = static_cast<int>(out.lut.size());
+    out.lut.insert(out.lut.end(), part.lut.begin(), part.lut.end());
+    for (int i = 0; i < part.size(); ++i) {
+      out.x.push_back(static_cast<float>(frames[k].x + c * part.x[i] - s * part.y[i]));
+      out.y.push_back(static_cast<float>(frames[k].y + s * part.x[i] + c * part.y[i]));
+      out.weight.push_back(part.weight[i]);
+      out.lut_offset.push_back(row + part.lut_offset[i]);
+    }
+    if (part.inv_total_weight > 0) total += 1.0 / part.inv_total_weight;
+    out.samples += part.samples;
+  }
+  out.inv_total_weight = total > 0 ? 1.0 / total : 0.0;
+  return out;
+}
+
 double FieldLikelihood::score(const PreparedScan& scan, const Pose2& pose) const {
   const float c = static_cast<float>(std::cos(pose.theta)), s = static_cast<float>(std::sin(pose.theta));
   const float inv_res = static_cast<float>(field_.inv_resolution());

@@ -73,6 +73,13 @@ struct PreparedScan {
   int size() const { return static_cast<int>(x.size()); }
 };
 
+// Several scans prepared in their own robot frames, as one scan in a common frame: frames[i] is scan i's
+// robot pose in that frame (the odometry between them). Samples and free cells are moved rigidly, each
+// keeps its own table row, and the score stays the weight-averaged log-likelihood per sample over all of
+// them. A pose then has to fit every scan at once, as the odometry places them: one scan that sees one or
+// two walls fits hundreds of places, a stitched stretch of route fits few.
+PreparedScan merge_prepared(std::span<const PreparedScan> parts, std::span<const Pose2> frames);
+
 class FieldLikelihood {
  public:
   FieldLikelihood(const DistanceField& field, const FieldLikelihoodOptions& options);

@@ -42,7 +42,9 @@ std::vector<Vec2> candidate_positions(const DistanceField& field, const SearchRe
 // the nearest walls, too few to tell places apart.
 float building_like(const ScanSample& s) { return s.weight / s.spread; }
 
-ScanSamples search_subset(const ScanSamples& in, int max_samples) {
+}  // namespace
+
+ScanSamples search_samples(const ScanSamples& in, int max_samples) {
   if (static_cast<int>(in.samples.size()) <= max_samples) return in;
   std::vector<size_t> order(in.samples.size());
   std::iota(order.begin(), order.end(), size_t{0});
@@ -60,14 +62,18 @@ ScanSamples search_subset(const ScanSamples& in, int max_samples) {
   return out;
 }
 
-}  // namespace
-
 std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const ScanSamples& scan,
+                                     const SearchRegion& region, const GlobalSearchOptions& o,
+                                     const Executor& executor) {
+  return global_search(likelihood, likelihood.prepare(search_samples(scan, o.max_samples), o.sigma), region,
+                       o, executor);
+}
+
+std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const PreparedScan& prepared,
                                      const SearchRegion& region, const GlobalSearchOptions& o,
                                      const Executor& executor) {
   const DistanceField& field = likelihood.field();
   const std::vector<Vec2> positions = candidate_positions(field, region, o.position_step);
-  const PreparedScan prepared = likelihood.prepare(search_subset(scan, o.max_samples), o.sigma);
   const int n_headings = std::max(1, static_cast<int>(std::lround(360.0 / o.heading_step_deg)));
   const int n_pos = static_cast<int>(positions.size());
   const int n_samples = prepared.size();

@@ -38,5 +38,13 @@ struct Candidate {
 std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const ScanSamples& scan,
                                      const SearchRegion& region, const GlobalSearchOptions& options,
                                      const Executor& executor);
+// The same over a scan already prepared (widened to options.sigma by the caller): several scans stitched
+// by odometry (merge_prepared), each reduced with search_samples first.
+std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const PreparedScan& prepared,
+                                     const SearchRegion& region, const GlobalSearchOptions& options,
+                                     const Executor& executor);
+
+// The samples a search scores: at most max_samples of the most building-like, in their angular order.
+ScanSamples search_samples(const ScanSamples& scan, int max_samples);
 
 }  // namespace lineloc

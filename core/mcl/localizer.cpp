@@ -10,7 +10,7 @@
 namespace lineloc {
 
 Localizer::Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor)
-    : options_(options), rng_(seed), executor_(executor) {}
+    : options_(options), rng_(seed), executor_(executor), history_(options.recovery.stitch_scans) {}
 
 Localizer::~Localizer() = default;
 
@@ -38,9 +38,14 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   scans_since_search_ = 0;
   w_slow_ = w_fast_ = 0;
   particles_.clear();
+  history_.clear();
+  drop_pending_ = false;
+  drop_share_ = 0;
+  global_audits_left_ = initial ? 0 : options_.recovery.global_audits;
 }
 
 void Localizer::predict(const Pose2& delta) {
+  history_.advance(delta);
   if (needs_init_) return;  // the start region is searched at the first scan; motion before it is moot
   apply_motion(particles_, delta, options_.motion, rng_);
   for (Pose2& c : challengers_.poses) c = c.compose(delta);
@@ -71,6 +76,15 @@ std::vector<Pose2> spawn_around(const std::vector<Candidate>& candidates, int co
                    wrap_angle(c.pose.theta + step_theta * u(rng))});
   }
   return out;
+}
+
+double weighted_mean_range(const ScanSamples& samples) {
+  double sum = 0, weight = 0;
+  for (const ScanSample& s : samples.samples) {
+    sum += s.weight * s.range;
+    weight += s.weight;
+  }
+  return weight > 0 ? sum / weight : 0.0;
 }
 
 // Indices of the k largest values, largest first.
@@ -127,6 +141,38 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
   needs_init_ = false;
 }
 
+PreparedScan Localizer::stitched_cloud(double min_sigma, int max_samples_per_scan) const {
+  std::vector<PreparedScan> parts;
+  std::vector<Pose2> frames;
+  const MotionNoise& m = options_.motion;
+  for (const ScanHistory::Entry& e : history_.entries()) {
+    // The odometry's error since the scan, as the motion model has it: a random walk in position and in
+    // heading, the heading's part growing with the scan's (typical) range.
+    const double root = std::sqrt(e.travelled);
+    const double odometry_sigma = std::hypot(
+        m.x_per_metre * root, weighted_mean_range(e.samples) * deg2rad(m.theta_deg_per_metre) * root);
+    const double sigma = std::max(min_sigma, odometry_sigma);
+    const FieldLikelihood& lik = model_->likelihood();
+    parts.push_back(max_samples_per_scan > 0
+                        ? lik.prepare(search_samples(e.samples, max_samples_per_scan), sigma)
+                        : lik.prepare(e.samples, sigma));
+    frames.push_back(e.frame);
+  }
+  return merge_prepared(parts, frames);
+}
+
+void Localizer::score_cloud(const PreparedScan& cloud, const ParticleSet& set, std::vector<double>& out) {
+  out.resize(set.poses.size());
+  model_->likelihood().score_all(cloud, set.poses, out, executor_);
+  model_->charge_unseen_wall(set.poses, out, executor_);
+  if (options_.inside_penalty > 0) {
+    const double per_sample = options_.inside_penalty / options_.tempering.evidence;
+    for (size_t i = 0; i < set.poses.size(); ++i) {
+      if (model_->field().deep_inside(set.poses[i].x, set.poses[i].y)) out[i] -= per_sample;
+    }
+  }
+}
+
 void Localizer::recover(const ScanSamples& samples, double share, SearchScope scope,
                         CorrectionReport& report) {
   // A scan that sees mostly clutter fits some far place better than the truth; such places do not stay
@@ -136,9 +182,31 @@ void Localizer::recover(const ScanSamples& samples, double share, SearchScope sc
   // injected there. Challengers are the best of thousands of poses, so "the tracked fit" is the best
   // tracked particle's, not the tracked mean: like with like.
   const RecoveryOptions& rec = options_.recovery;
-  auto best_of = [&](const ParticleSet& set, std::vector<double>& ll) {
-    score(samples, set, ll);
-    return ll.empty() ? -1e300 : *std::max_element(ll.begin(), ll.end());
+  // With stitching, every comparison (challengers against the track, nominees against the track) is made
+  // on the kept scans at once, the tracked particles included: like with like.
+  const bool stitched = rec.stitch_scans > 1 && history_.size() > 1;
+  PreparedScan cloud;
+  double track_best = report.fit_best;
+  if (stitched) {
+    // As many samples in all as one scan has: the comparison costs what a single scan's does.
+    cloud = stitched_cloud(0.0, std::max(10, options_.samples.max_samples / history_.size()));
+    std::vector<double> tracked;
+    score_cloud(cloud, particles_, tracked);
+    if (!tracked.empty()) track_best = *std::max_element(tracked.begin(), tracked.end());
+  }
+  auto fit = [&](const ParticleSet& set, std::vector<double>& out) {
+    if (stitched) {
+      score_cloud(cloud, set, out);
+    } else {
+      score(samples, set, out);
+    }
+  };
+  auto search = [&](const SearchRegion& region, const GlobalSearchOptions& so) {
+    if (!stitched) return global_search(model_->likelihood(), samples, region, so, executor_);
+    // Each scan gets half the single-scan budget: the stitched search scores more samples than one scan's
+    // search, but not stitch_scans times as many.
+    return global_search(model_->likelihood(), stitched_cloud(so.sigma, (so.max_samples + 1) / 2), region, so,
+                         executor_);
   };
   std::vector<double> ll;
   if (!challengers_.poses.empty()) {
@@ -158,14 +226,14 @@ void Localizer::recover(const ScanSamples& samples, double share, SearchScope sc
             {c.x + 0.5 * g(rng_), c.y + 0.5 * g(rng_), wrap_angle(c.theta + deg2rad(3.0) * g(rng_))});
       }
     }
-    score(samples, probe, ll);
+    fit(probe, ll);
     std::vector<Pose2> survivors;
     std::vector<double> totals;  // the summed gain, penalties included, from the nomination to this scan
     double best_gain = -1e300;
     for (size_t j = 0; j < n; ++j) {
       const auto first = ll.begin() + static_cast<long>(j * copies);
       const size_t b = j * copies + static_cast<size_t>(std::max_element(first, first + copies) - first);
-      const double gain = ll[b] - report.fit_best;
+      const double gain = ll[b] - track_best;
       best_gain = std::max(best_gain, gain);
       if (gain < rec.min_gain) continue;  // a challenger must beat the track at every scan
       survivors.push_back(probe.poses[b]);
@@ -217,28 +285,27 @@ void Localizer::recover(const ScanSamples& samples, double share, SearchScope sc
   if (scope == SearchScope::kNone) return;
   scans_since_search_ = 0;
   std::vector<Candidate> candidates;
-  if (scope == SearchScope::kNearAndWholeMap) {
-    candidates = global_search(model_->likelihood(), samples, whole_map(model_->field()),
-                               options_.global_search, executor_);
-  }
+  if (scope == SearchScope::kNearAndWholeMap)
+    candidates = search(whole_map(model_->field()), options_.global_search);
   if (rec.near_radius > 0) {
-    const std::vector<Candidate> nearby = global_search(
-        model_->likelihood(), samples, disc_around(estimate().pose.translation(), rec.near_radius),
-        rec.near_search, executor_);
+    const std::vector<Candidate> nearby =
+        search(disc_around(estimate().pose.translation(), rec.near_radius), rec.near_search);
     candidates.insert(candidates.end(), nearby.begin(), nearby.end());
   }
   report.searched = static_cast<int>(candidates.size());
   if (candidates.empty()) return;
   ParticleSet probe;
   for (const Candidate& c : candidates) probe.push_back(c.pose);
-  best_of(probe, ll);
+  fit(probe, ll);
   // Carry the best-fitting nominees; the coverage check waits for the confirming scans, where it filters
   // instead of ranking (ranked by coverage, the true place of a kidnap rarely made the cut).
   for (size_t i : best_first(ll, static_cast<size_t>(rec.challengers))) {
-    if (ll[i] - report.fit_best < rec.min_gain) break;
+    if (ll[i] - track_best < rec.min_gain) break;
     challengers_.push_back(probe.poses[i]);
-    challenger_score_.push_back(ll[i] - report.fit_best);
+    challenger_score_.push_back(ll[i] - track_best);
   }
+  // A nominee that fits the stitched scans has won them all already, as the odometry places them.
+  challenger_wins_ = stitched ? std::min(history_.size() - 1, rec.confirmations - 1) : 0;
   if (!challengers_.poses.empty() && rec.unconfirmed_wall_cost > 0) {
     std::vector<double> cov;
     coverage_beside_track(challengers_.poses, cov);
@@ -404,6 +471,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     return report;
   }
   model_->prepare(scan, samples);
+  history_.add(samples);
   if (needs_init_) {
     seed_from_search(samples, report);
     if (needs_init_) {
@@ -424,7 +492,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
   const RecoveryOptions& rec = options_.recovery;
   ++scans_since_search_;
   const bool audit = rec.audit_every > 0 && scans_since_search_ >= rec.audit_every;
-  if (rec.enabled && (ever_converged_ || audit)) {
+  if (rec.enabled && (ever_converged_ || audit || drop_pending_)) {
     if (ever_converged_) {
       const double w_avg = std::exp(report.fit);
       w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + rec.alpha_slow * (w_avg - w_slow_);
@@ -432,7 +500,10 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
       report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
     }
     const bool pending = !challengers_.poses.empty();
-    const bool wanted = report.inject_share >= rec.min_inject || pending || audit;
+    const bool drop = report.inject_share >= rec.min_inject;
+    // A start without an initial pose audits the whole map (its first search saw one scan only).
+    const bool global_audit = audit && global_audits_left_ > 0;
+    const bool wanted = drop || pending || audit || drop_pending_;
     if (wanted) report.visible_wall = model_->visible_wall_metres(estimate().pose.translation());
     // Where the estimate sees little wall, its poor fit says nothing, so no new search starts there. Pending
     // challengers are still confirmed: they were nominated where the map spoke, and dropping them whenever
@@ -441,11 +512,31 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     // filter that locked onto a wrong place at the start is still near the start region.
     SearchScope scope = SearchScope::kNone;
     if (report.visible_wall >= rec.min_visible_wall) {
-      scope =
-          report.inject_share >= rec.min_inject ? SearchScope::kNearAndWholeMap : SearchScope::kNearEstimate;
+      scope = drop ? SearchScope::kNearAndWholeMap : SearchScope::kNearEstimate;
+    }
+    if (global_audit) scope = SearchScope::kNearAndWholeMap;  // the estimate may be anywhere, open ground too
+    double share = report.inject_share;
+    if (rec.stitch_scans > 1 && !pending) {
+      // The scans before a drop may be from before a kidnap: start the stitched window at the drop and
+      // search once it holds stitch_scans scans. Meanwhile the filter tracks as before.
+      if (drop && scope != SearchScope::kNone && !drop_pending_) {
+        history_.keep_newest(1);
+        drop_pending_ = true;
+        drop_share_ = report.inject_share;
+      }
+      if (drop_pending_) {
+        if (history_.size() < rec.stitch_scans) {
+          scope = SearchScope::kNone;
+        } else {
+          scope = SearchScope::kNearAndWholeMap;
+          share = std::max(share, drop_share_);
+          drop_pending_ = false;
+        }
+      }
     }
     if (wanted && (pending || scope != SearchScope::kNone)) {
-      recover(samples, std::clamp(report.inject_share, rec.min_inject, rec.max_inject), scope, report);
+      if (global_audit && scope == SearchScope::kNearAndWholeMap) --global_audits_left_;
+      recover(samples, std::clamp(share, rec.min_inject, rec.max_inject), scope, report);
       if (report.injected > 0) {
         score(samples, particles_, ll);
         w_fast_ = w_slow_;  // one injection per drop; the averages restart from the new particle set

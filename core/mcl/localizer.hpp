@@ -17,6 +17,7 @@
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/localizer_options.hpp"
 #include "core/mcl/particle_set.hpp"
+#include "core/mcl/scan_history.hpp"
 #include "core/scan/omni_scan.hpp"
 #include "core/session/session.hpp"
 
@@ -65,6 +66,12 @@ class Localizer {
   // Where recover() may search for new challengers when none are pending or all of them lost.
   enum class SearchScope { kNone, kNearEstimate, kNearAndWholeMap };
   void recover(const ScanSamples& samples, double share, SearchScope scope, CorrectionReport& report);
+  // The kept scans (recovery.stitch_scans) as one prepared cloud in the current robot frame, each scan's
+  // sigma widened to at least `min_sigma` and to what the odometry since it may have misplaced it by; with
+  // max_samples_per_scan > 0 each scan is first reduced to that many (search_samples).
+  PreparedScan stitched_cloud(double min_sigma, int max_samples_per_scan) const;
+  // Like score(), over a stitched cloud: the fit plus the inside-building penalty.
+  void score_cloud(const PreparedScan& cloud, const ParticleSet& set, std::vector<double>& out);
   // Coverage (SensorModelImpl::coverage_all) of each pose into `out`; returns the tracked estimate's.
   double coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out);
   // Per pose: the ranking penalty of the visible map wall the scan does not confirm, given its coverage.
@@ -94,6 +101,11 @@ class Localizer {
   std::vector<double> challenger_score_;  // per challenger: its fit gain over the track, summed over scans
   int challenger_wins_ = 0;               // scans the current challengers have won since their nomination
   int scans_since_search_ = 0;            // corrections since the last search (start or recovery)
+  ScanHistory history_;                   // the last recovery.stitch_scans scans
+  // A drop of the fit was seen and the search waits until stitch_scans scans have been taken since.
+  bool drop_pending_ = false;
+  double drop_share_ = 0;
+  int global_audits_left_ = 0;  // whole-map audits still due after a start without an initial pose
 };
 
 }  // namespace lineloc

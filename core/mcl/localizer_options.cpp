@@ -50,6 +50,10 @@ Status validate(const LocalizerOptions& o) {
   }
   if (r.audit_every < 0) return Error{"localization.recovery.audit_every must be >= 0 (0: never)"};
   if (!(r.near_radius >= 0)) return Error{"localization.recovery.near_radius must be >= 0"};
+  if (r.stitch_scans < 1 || r.stitch_scans > 20) {
+    return Error{"localization.recovery.stitch_scans must be in [1, 20] (1: search the current scan alone)"};
+  }
+  if (r.global_audits < 0) return Error{"localization.recovery.global_audits must be >= 0"};
   if (Status s = prefixed(validate(r.near_search), "localization.recovery.near_"); !s.ok()) return s;
   if (r.challengers < 1 || r.challenger_jitter < 0 || r.inject_centres < 1 || r.confirmations < 1) {
     return Error{

@@ -89,6 +89,17 @@ struct RecoveryOptions {
   // a street) than anywhere, and the coarse whole-map grid rarely puts a candidate close enough to the
   // true place for the fine likelihood to rank it first. 0 = the whole-map search only.
   double near_radius = 100.0;
+  // Searches score the last this many scans at once, each placed where the odometry since puts it (1: the
+  // current scan alone). A scan that sees one or two small buildings fits hundreds of places on a campus,
+  // and the true one was often not among a single scan's nominees (kidnap and global sessions whose search
+  // never found the truth); three scans 5 m apart see more walls, and the tracked particles are compared on
+  // the same stitched cloud. After a drop of the fit (a kidnap?) the older scans do not belong with the new
+  // ones, so the search waits until this many scans have been taken since the drop. The stitched scans
+  // count as that many confirmations less (at least one is still needed).
+  int stitch_scans = 3;
+  // A start without an initial pose has nothing to say the first search was right: its first this many
+  // audits search the whole map too (stitched), not only near the estimate.
+  int global_audits = 3;
   GlobalSearchOptions near_search{
       .position_step = 1.0, .heading_step_deg = 3.0, .sigma = 1.5, .max_samples = 160, .top_k = 3000};
 };

@@ -30,6 +30,9 @@ class SensorModelImpl {
   // Metres of map wall visible from p within the paper model's range: how much a scan taken there can
   // confirm or contradict.
   double visible_wall_metres(const Vec2& p);
+  // likelihood.unseen_wall_cost: the visible map wall each pose leaves unconfirmed by the current scan,
+  // charged to its score (score_all does it; a stitched cloud's scores take it from here).
+  void charge_unseen_wall(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
 
   const DistanceField& field() const { return *field_; }
   const FieldLikelihood& likelihood() const { return *likelihood_; }
@@ -40,8 +43,6 @@ class SensorModelImpl {
   SensorModelImpl() = default;
   bool ensure_coverage_model();
   bool ensure_coverage_grid();
-  // likelihood.unseen_wall_cost: the visible map wall each pose leaves unconfirmed, charged to its score.
-  void charge_unseen_wall(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
   SensorModel model_ = SensorModel::kLikelihoodField;
   std::unique_ptr<DistanceField> field_;
   std::unique_ptr<FieldLikelihood> likelihood_;

@@ -121,6 +121,7 @@ std::pair<int, bool> scans_until_injection(int confirmations,
   const LineMap map = testing::synthetic_city();
   LocalizerOptions o = base;
   o.recovery.confirmations = confirmations;
+  o.recovery.stitch_scans = 1;  // the single-scan flow: nominated at the kidnap, confirmed scan by scan
   auto loc = Localizer::create(map, o, 11, serial_executor());
   if (!loc.ok()) return {-2, false};
   Pose2 truth{70.5, 70.5, 0.3};
