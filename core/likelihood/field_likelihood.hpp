@@ -51,8 +51,9 @@ struct FieldLikelihoodOptions {
   // stands: sliding the pose along it keeps every point on the wall, and only the wall the slid pose would
   // see beyond the points' end says it is wrong. Walls hidden by trees are charged too, at every pose
   // alike nearby, so it is kept small. Applied by the localizer's sensor model (it needs the visibility
-  // cache), not by score(). 0 (the default) turns it off; see BENCHMARKS.md, session 13.
-  double unseen_wall_cost = 0.0;
+  // cache), not by score(). 0 turns it off. On by default since session 15 (BENCHMARKS.md: tracking 16 of
+  // 20 within 3 scans against 15, kidnap better too); it replaces recovery.unconfirmed_wall_cost.
+  double unseen_wall_cost = 0.01;
   double unseen_wall_spacing = 0.25;      // metres between the visible-wall samples it checks
   double unseen_wall_seen_radius = 0.75;  // metres: a wall sample this close to a scan sample is confirmed
 };

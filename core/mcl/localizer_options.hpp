@@ -65,8 +65,10 @@ struct RecoveryOptions {
   // per sample). A scan that sees little fits a few hundred places about equally well; what tells the
   // true place from a block that fits any few walls is the negative evidence: there the map has 80-150 m
   // of wall in view and the scan confirms a tenth of it. Counted in metres, not as a share, so that a place
-  // that sees almost nothing does not score as perfectly confirmed. 0 ranks by the fit alone.
-  double unconfirmed_wall_cost = 0.01;
+  // that sees almost nothing does not score as perfectly confirmed. 0 ranks by the fit alone, the default
+  // since likelihood.unseen_wall_cost charges every score for the same metres (counting both would charge
+  // them twice); 0.01 with unseen_wall_cost 0 is the ranking of sessions 12-14.
+  double unconfirmed_wall_cost = 0.0;
   int inject_centres = 20;    // injected particles are spread around at most this many confirmed places
   int challengers = 200;      // at most this many nominated places carried to the next scan
   int challenger_jitter = 8;  // jittered copies of each scored at the confirming scan (odometry error)

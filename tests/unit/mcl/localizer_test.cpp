@@ -272,6 +272,8 @@ Pose2 end_after_kidnap_to_a_lone_building(double unconfirmed_wall_cost) {
     map.polygons.push_back(p);
   LocalizerOptions o = small_localizer_options();
   o.recovery.unconfirmed_wall_cost = unconfirmed_wall_cost;
+  o.likelihood.unseen_wall_cost =
+      0;  // the ranking charge alone (the likelihood's charge counts the same metres)
   auto loc = Localizer::create(map, o, 3, serial_executor());
   if (!loc.ok()) return Pose2{};
   const Pose2 street{30, 430, 0};
@@ -291,8 +293,7 @@ TEST(LocalizerRecovery, ChallengersThatLeaveMuchOfTheirVisibleWallUnseenRankLowe
   const Vec2 lone(95, 4), block(95, 204);
   const Pose2 by_fit = end_after_kidnap_to_a_lone_building(0.0);
   EXPECT_LT((by_fit.translation() - block).norm(), 1.0) << by_fit.x << " " << by_fit.y;
-  const Pose2 with_cost =
-      end_after_kidnap_to_a_lone_building(LocalizerOptions{}.recovery.unconfirmed_wall_cost);
+  const Pose2 with_cost = end_after_kidnap_to_a_lone_building(0.01);
   EXPECT_LT((with_cost.translation() - lone).norm(), 1.0) << with_cost.x << " " << with_cost.y;
 }
 
