@@ -55,11 +55,14 @@ void Localizer::score(const ScanSamples& samples, const ParticleSet& set, std::v
   (void)samples;
   out.resize(set.poses.size());
   model_->score_all(set.poses, out, executor_);
-  if (options_.inside_penalty > 0) {
-    const double per_sample = options_.inside_penalty / options_.tempering.evidence;
-    for (size_t i = 0; i < set.poses.size(); ++i) {
-      if (model_->field().deep_inside(set.poses[i].x, set.poses[i].y)) out[i] -= per_sample;
-    }
+  charge_inside(set, out);
+}
+
+void Localizer::charge_inside(const ParticleSet& set, std::vector<double>& out) const {
+  if (!(options_.inside_penalty > 0)) return;
+  const double per_sample = options_.inside_penalty / options_.tempering.evidence;
+  for (size_t i = 0; i < set.poses.size(); ++i) {
+    if (model_->field().deep_inside(set.poses[i].x, set.poses[i].y)) out[i] -= per_sample;
   }
 }
 
@@ -145,6 +148,7 @@ PreparedScan Localizer::stitched_cloud(double min_sigma, int max_samples_per_sca
   std::vector<PreparedScan> parts;
   std::vector<Pose2> frames;
   const MotionNoise& m = options_.motion;
+  const FieldLikelihood& lik = model_->likelihood();
   for (const ScanHistory::Entry& e : history_.entries()) {
     // The odometry's error since the scan, as the motion model has it: a random walk in position and in
     // heading, the heading's part growing with the scan's (typical) range.
@@ -152,7 +156,6 @@ PreparedScan Localizer::stitched_cloud(double min_sigma, int max_samples_per_sca
     const double odometry_sigma = std::hypot(
         m.x_per_metre * root, weighted_mean_range(e.samples) * deg2rad(m.theta_deg_per_metre) * root);
     const double sigma = std::max(min_sigma, odometry_sigma);
-    const FieldLikelihood& lik = model_->likelihood();
     parts.push_back(max_samples_per_scan > 0
                         ? lik.prepare(search_samples(e.samples, max_samples_per_scan), sigma)
                         : lik.prepare(e.samples, sigma));
@@ -165,12 +168,7 @@ void Localizer::score_cloud(const PreparedScan& cloud, const ParticleSet& set, s
   out.resize(set.poses.size());
   model_->likelihood().score_all(cloud, set.poses, out, executor_);
   model_->charge_unseen_wall(set.poses, out, executor_);
-  if (options_.inside_penalty > 0) {
-    const double per_sample = options_.inside_penalty / options_.tempering.evidence;
-    for (size_t i = 0; i < set.poses.size(); ++i) {
-      if (model_->field().deep_inside(set.poses[i].x, set.poses[i].y)) out[i] -= per_sample;
-    }
-  }
+  charge_inside(set, out);
 }
 
 void Localizer::recover(const ScanSamples& samples, double share, SearchScope scope,

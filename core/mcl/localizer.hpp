@@ -70,8 +70,11 @@ class Localizer {
   // sigma widened to at least `min_sigma` and to what the odometry since it may have misplaced it by; with
   // max_samples_per_scan > 0 each scan is first reduced to that many (search_samples).
   PreparedScan stitched_cloud(double min_sigma, int max_samples_per_scan) const;
-  // Like score(), over a stitched cloud: the fit plus the inside-building penalty.
+  // Like score(), over a stitched cloud: the fit, the unseen-wall charge (the current scan's) and the
+  // inside-building penalty.
   void score_cloud(const PreparedScan& cloud, const ParticleSet& set, std::vector<double>& out);
+  // inside_penalty, per sample, off the scores of the poses that stand deep inside a building.
+  void charge_inside(const ParticleSet& set, std::vector<double>& out) const;
   // Coverage (SensorModelImpl::coverage_all) of each pose into `out`; returns the tracked estimate's.
   double coverage_beside_track(const std::vector<Pose2>& poses, std::vector<double>& out);
   // Per pose: the ranking penalty of the visible map wall the scan does not confirm, given its coverage.
