@@ -2,7 +2,10 @@
 //  - BM_FieldLikelihood / BM_PaperLikelihood: one pose scored, reported per particle-sample
 //    (target <= 3 ns per sample on one core);
 //  - BM_Correction5000/0: one full correction of 5000 particles (target <= 20 ms on 2 cores); /10: the
-//    same with likelihood.unseen_wall_cost 0.01.
+//    same with likelihood.unseen_wall_cost 0.01;
+//  - BM_GlobalSearch/exhaustive|branch_bound/N: one whole-map search (localization.global_search, N scan
+//    samples: 120 for one scan, 180 for recovery's three stitched scans), every pose scored vs branch and
+//    bound, which returns the same candidates.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
@@ -10,6 +13,7 @@
 #include "core/likelihood/field_likelihood.hpp"
 #include "core/likelihood/paper_likelihood.hpp"
 #include "core/map/map_yaml.hpp"
+#include "core/mcl/global_search.hpp"
 #include "core/mcl/localizer.hpp"
 #include "sim/session/simulated_session.hpp"
 
@@ -118,6 +122,36 @@ void BM_Correction5000(benchmark::State& state) {
   state.counters["threads"] = cv::getNumThreads();
 }
 BENCHMARK(BM_Correction5000)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// Arguments: 0 = every pose scored, 1 = branch and bound; the scan samples searched.
+void BM_GlobalSearch(benchmark::State& state) {
+  const Fixture& f = fixture();
+  if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
+  auto field = DistanceField::build(f.map, DistanceFieldOptions{});
+  const FieldLikelihood lik(*field, FieldLikelihoodOptions{});
+  GlobalSearchOptions o = LocalizerOptions{}.global_search;
+  o.max_samples = static_cast<int>(state.range(1));
+  const PreparedScan prepared =
+      lik.prepare(search_samples(make_scan_samples(f.scan, ScanSampleOptions{}), o.max_samples), o.sigma);
+  const SearchRegion region{field->map_extent(), std::nullopt, 0};
+  static const OpenCvExecutor executor(64);
+  const bool exhaustive = state.range(0) == 0;
+  double best = 0;
+  for (auto _ : state) {
+    const std::vector<Candidate> c = exhaustive ? global_search_exhaustive(lik, prepared, region, o, executor)
+                                                : global_search(lik, prepared, region, o, executor);
+    best = c.empty() ? 0 : c[0].score;
+    benchmark::DoNotOptimize(best);
+  }
+  state.counters["samples"] = prepared.size();
+  state.counters["best_score"] = best;
+  state.counters["threads"] = cv::getNumThreads();
+}
+BENCHMARK(BM_GlobalSearch)
+    ->ArgNames({"branch_bound", "samples"})
+    ->ArgsProduct({{0, 1}, {120, 180}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace lineloc

@@ -19,6 +19,13 @@ void OpenCvExecutor::parallel_for(int n, const std::function<void(int, int)>& bo
   });
 }
 
+void OpenCvExecutor::parallel_tasks(int n, const std::function<void(int, int)>& body) const {
+  if (n <= 0) return;
+  // One stripe per task: the pool takes them as its threads come free, so uneven tasks still balance.
+  cv::parallel_for_(
+      cv::Range(0, n), [&](const cv::Range& r) { body(r.start, r.end); }, n);
+}
+
 const Executor& serial_executor() {
   static const SerialExecutor kSerial;
   return kSerial;

@@ -13,11 +13,17 @@ class Executor {
   // Calls body(begin, end) over disjoint chunks covering [0, n). Chunks may run concurrently, so body must
   // only write to state owned by its own indices. Results must not depend on how [0, n) is chunked.
   virtual void parallel_for(int n, const std::function<void(int begin, int end)>& body) const = 0;
+  // The same for a few heavy tasks (the headings of a map-wide search): each index may be its own chunk,
+  // whatever the executor's smallest useful chunk for light loops is.
+  virtual void parallel_tasks(int n, const std::function<void(int begin, int end)>& body) const = 0;
 };
 
 class SerialExecutor final : public Executor {
  public:
   void parallel_for(int n, const std::function<void(int, int)>& body) const override {
+    if (n > 0) body(0, n);
+  }
+  void parallel_tasks(int n, const std::function<void(int, int)>& body) const override {
     if (n > 0) body(0, n);
   }
 };
@@ -27,6 +33,7 @@ class OpenCvExecutor final : public Executor {
   // min_chunk: smallest useful chunk (avoids scheduling overhead on tiny loops).
   explicit OpenCvExecutor(int min_chunk = 256) : min_chunk_(min_chunk) {}
   void parallel_for(int n, const std::function<void(int, int)>& body) const override;
+  void parallel_tasks(int n, const std::function<void(int, int)>& body) const override;
 
  private:
   int min_chunk_;

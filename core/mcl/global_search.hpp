@@ -1,8 +1,9 @@
-// Exhaustive correlative search of one scan over a region of the map: every position on a grid (outside
-// buildings) times every heading, scored with a widened likelihood field. Its best candidates are the
-// sensor-driven proposal that seeds the filter when the start is unknown or only roughly known, and that
-// augmented MCL injects when the robot was kidnapped (Mixture MCL; Thrun et al. 2001). Sampling particles
-// uniformly instead would need millions on a campus-sized map.
+// Correlative search of one scan over a region of the map: the best of every position on a grid (outside
+// buildings) times every heading, scored with a widened likelihood field. Branch and bound over blocks of
+// positions finds exactly the candidates the exhaustive search would, at a fraction of its cost. Its best
+// candidates are the sensor-driven proposal that seeds the filter when the start is unknown or only roughly
+// known, and that augmented MCL injects when the robot was kidnapped (Mixture MCL; Thrun et al. 2001).
+// Sampling particles uniformly instead would need millions on a campus-sized map.
 #pragma once
 
 #include <optional>
@@ -43,6 +44,11 @@ std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const Sc
 std::vector<Candidate> global_search(const FieldLikelihood& likelihood, const PreparedScan& prepared,
                                      const SearchRegion& region, const GlobalSearchOptions& options,
                                      const Executor& executor);
+
+// Every pose scored: the reference the branch-and-bound search must equal (tests, benchmarks).
+std::vector<Candidate> global_search_exhaustive(const FieldLikelihood& likelihood,
+                                                const PreparedScan& prepared, const SearchRegion& region,
+                                                const GlobalSearchOptions& options, const Executor& executor);
 
 // The samples a search scores: at most max_samples of the most building-like, in their angular order.
 ScanSamples search_samples(const ScanSamples& scan, int max_samples);
