@@ -41,6 +41,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   history_.clear();
   drop_pending_ = false;
   drop_share_ = 0;
+  last_share_ = 0;
   global_audits_left_ = initial ? 0 : options_.recovery.global_audits;
 }
 
@@ -497,7 +498,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
       w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + rec.alpha_fast * (w_avg - w_fast_);
       report.inject_share = std::max(0.0, 1.0 - w_fast_ / w_slow_);
     }
-    const bool pending = !challengers_.poses.empty();
+    bool pending = !challengers_.poses.empty();
     const bool drop = report.inject_share >= rec.min_inject;
     // A start without an initial pose audits the whole map (its first search saw one scan only).
     const bool global_audit = audit && global_audits_left_ > 0;
@@ -514,15 +515,25 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     }
     if (global_audit) scope = SearchScope::kNearAndWholeMap;  // the estimate may be anywhere, open ground too
     double share = report.inject_share;
-    if (rec.stitch_scans > 1 && !pending) {
+    const double last_share = last_share_;
+    last_share_ = report.inject_share;
+    if (rec.stitch_scans > 1) {
       // The scans before a drop may be from before a kidnap: start the stitched window at the drop and
-      // search once it holds stitch_scans scans. Meanwhile the filter tracks as before.
-      if (drop && scope != SearchScope::kNone && !drop_pending_) {
+      // search once it holds stitch_scans scans. Meanwhile the filter tracks as before. A much larger drop
+      // while the window fills or challengers are being confirmed starts it again: the first was a false
+      // alarm, or the kidnap came after it, and what was nominated before it is forgotten.
+      const bool busy = drop_pending_ || pending;
+      const bool larger = report.inject_share >= last_share + rec.restart_share_rise;
+      if (drop && scope != SearchScope::kNone && (!busy || larger)) {
         history_.keep_newest(1);
         drop_pending_ = true;
         drop_share_ = report.inject_share;
+        challengers_ = ParticleSet{};
+        challenger_score_.clear();
+        challenger_wins_ = 0;
+        pending = false;
       }
-      if (drop_pending_) {
+      if (drop_pending_ && !pending) {
         if (history_.size() < rec.stitch_scans) {
           scope = SearchScope::kNone;
         } else {

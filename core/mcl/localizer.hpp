@@ -108,6 +108,7 @@ class Localizer {
   // A drop of the fit was seen and the search waits until stitch_scans scans have been taken since.
   bool drop_pending_ = false;
   double drop_share_ = 0;
+  double last_share_ = 0;       // the inject share at the last scan: a jump from it is a new drop
   int global_audits_left_ = 0;  // whole-map audits still due after a start without an initial pose
 };
 

@@ -54,6 +54,9 @@ Status validate(const LocalizerOptions& o) {
     return Error{"localization.recovery.stitch_scans must be in [1, 20] (1: search the current scan alone)"};
   }
   if (r.global_audits < 0) return Error{"localization.recovery.global_audits must be >= 0"};
+  if (!(r.restart_share_rise > 0 && r.restart_share_rise <= 1)) {
+    return Error{"localization.recovery.restart_share_rise must be in (0, 1]"};
+  }
   if (Status s = prefixed(validate(r.near_search), "localization.recovery.near_"); !s.ok()) return s;
   if (r.challengers < 1 || r.challenger_jitter < 0 || r.inject_centres < 1 || r.confirmations < 1) {
     return Error{

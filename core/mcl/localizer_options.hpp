@@ -99,6 +99,11 @@ struct RecoveryOptions {
   // ones, so the search waits until this many scans have been taken since the drop. The stitched scans
   // count as that many confirmations less (at least one is still needed).
   int stitch_scans = 3;
+  // A jump of the inject share by this much from one scan to the next, while the window fills or
+  // challengers are being confirmed, starts the window again and forgets the challengers nominated before
+  // it: a false alarm just before a kidnap had put a scan from before the kidnap into the search after it
+  // (kidnap seed 5: 0.26 at scan 16, 0.31 at 19, 0.56 at the kidnap at 20).
+  double restart_share_rise = 0.15;
   // A start without an initial pose has nothing to say the first search was right: its first this many
   // audits search the whole map too (stitched), not only near the estimate.
   int global_audits = 3;

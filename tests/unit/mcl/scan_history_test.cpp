@@ -172,6 +172,45 @@ TEST(LocalizerRecovery, StitchedScansCarryAKidnappedRobotToTheTwinItsRouteConfir
       << r.estimate.pose.x << " " << r.estimate.pose.y;
 }
 
+TEST(LocalizerRecovery, AKidnapJustAfterAFalseAlarmRestartsTheStitchedWindow) {
+  LineMap map = twin_world();
+  map.polygons.push_back({{{100, 100}, {112, 100}, {112, 109}, {100, 109}}, 10.0, ""});
+  map.polygons.push_back({{{88, 114}, {95, 114}, {95, 126}, {88, 126}}, 10.0, ""});
+  LocalizerOptions o;
+  o.initial_particles = 3000;
+  o.kld.max_particles = 5000;
+  auto loc = Localizer::create(map, o, 9, serial_executor());
+  ASSERT_TRUE(loc.ok()) << loc.error().message;
+  Pose2 truth{96, 96, 0.4};
+  (*loc)->reset(InitialPose{96, 96, 0.5, 0.4, 0.05});
+  for (int k = 0; k < 4; ++k) (*loc)->correct(testing::ideal_scan(map, truth, kTwinRange));
+  // A false alarm: a scan that fits the track poorly (seen from a pose 1.5 m and 8 degrees off).
+  CorrectionReport alarm =
+      (*loc)->correct(testing::ideal_scan(map, truth.compose(Pose2{1.5, 0.0, deg2rad(8.0)}), kTwinRange));
+  ASSERT_GE(alarm.inject_share, o.recovery.min_inject);  // the window starts here...
+  truth = Pose2{-6.0, 4.0, M_PI / 2};                    // the kidnap, one scan later
+  const Pose2 step{5.0, 0.0, 0.0};
+  CorrectionReport r;
+  for (int k = 0; k < 8; ++k) {
+    if (k > 0) {
+      truth = truth.compose(step);
+      (*loc)->predict(step);
+    }
+    r = (*loc)->correct(testing::ideal_scan(map, truth, kTwinRange));
+    // ...and again at the kidnap, whose share jumps: without the restart, the search ran at scan 1 on a
+    // window that held the false alarm's scan from before the kidnap.
+    if (k == 0) {
+      EXPECT_GE(r.inject_share, alarm.inject_share + o.recovery.restart_share_rise);
+    }
+    if (r.searched > 0 && k < 2) ADD_FAILURE() << "searched at scan " << k << " after the kidnap";
+    if (k == 2) {
+      EXPECT_GT(r.searched, o.recovery.near_search.top_k) << "the whole map is searched at scan 2";
+    }
+  }
+  EXPECT_LT((r.estimate.pose.translation() - truth.translation()).norm(), 1.0)
+      << r.estimate.pose.x << " " << r.estimate.pose.y;
+}
+
 TEST(LocalizerRecovery, StitchOptionsAreReadAndValidated) {
   auto bad = localizer_options_from_yaml(YAML::Load("recovery: {stitch_scans: 0}\n"), "c.yaml");
   ASSERT_FALSE(bad.ok());
@@ -179,11 +218,15 @@ TEST(LocalizerRecovery, StitchOptionsAreReadAndValidated) {
   auto audits = localizer_options_from_yaml(YAML::Load("recovery: {global_audits: -1}\n"), "c.yaml");
   ASSERT_FALSE(audits.ok());
   EXPECT_NE(audits.error().message.find("global_audits"), std::string::npos) << audits.error().message;
-  auto good =
-      localizer_options_from_yaml(YAML::Load("recovery: {stitch_scans: 1, global_audits: 0}\n"), "c.yaml");
+  auto rise = localizer_options_from_yaml(YAML::Load("recovery: {restart_share_rise: 0}\n"), "c.yaml");
+  ASSERT_FALSE(rise.ok());
+  EXPECT_NE(rise.error().message.find("restart_share_rise"), std::string::npos) << rise.error().message;
+  auto good = localizer_options_from_yaml(
+      YAML::Load("recovery: {stitch_scans: 1, global_audits: 0, restart_share_rise: 0.3}\n"), "c.yaml");
   ASSERT_TRUE(good.ok()) << good.error().message;
   EXPECT_EQ(good->recovery.stitch_scans, 1);
   EXPECT_EQ(good->recovery.global_audits, 0);
+  EXPECT_EQ(good->recovery.restart_share_rise, 0.3);
 }
 
 }  // namespace
