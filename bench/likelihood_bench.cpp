@@ -1,8 +1,8 @@
 // Sensor-model and filter cost on the campus map with a simulated scan (seed 1, scan 0):
 //  - BM_FieldLikelihood / BM_PaperLikelihood: one pose scored, reported per particle-sample
 //    (target <= 3 ns per sample on one core);
-//  - BM_Correction5000/0: one full correction of 5000 particles (target <= 20 ms on 2 cores); /10: the
-//    same with likelihood.unseen_wall_cost 0.01;
+//  - BM_Correction5000/10: one full correction of 5000 particles (target <= 20 ms on 2 cores) with the
+//    default likelihood.unseen_wall_cost 0.01; /0: the same with that charge off;
 //  - BM_GlobalSearch/exhaustive|branch_bound/N: one whole-map search (localization.global_search, N scan
 //    samples: 120 for one scan, 180 for recovery's three stitched scans), every pose scored vs branch and
 //    bound, which returns the same candidates.
@@ -96,7 +96,7 @@ void BM_PaperLikelihood(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperLikelihood);
 
-// Argument: likelihood.unseen_wall_cost in thousandths (0 = the default, off; 10 = 0.01), so the charge's
+// Argument: likelihood.unseen_wall_cost in thousandths (10 = 0.01, the default; 0 = off), so the charge's
 // cost is measured beside the plain correction in one run.
 void BM_Correction5000(benchmark::State& state) {
   const Fixture& f = fixture();
@@ -114,10 +114,15 @@ void BM_Correction5000(benchmark::State& state) {
   if (!loc.ok()) return state.SkipWithError(loc.error().message.c_str());
   (*loc)->reset(InitialPose{f.truth.x, f.truth.y, 1.0, f.truth.theta, 0.05});
   (void)(*loc)->correct(f.scan);  // places the particles
+  double stages = 0, corrections = 0;
   for (auto _ : state) {
     (*loc)->predict(Pose2{0.0, 0.0, 0.0});
-    benchmark::DoNotOptimize((*loc)->correct(f.scan));
+    const CorrectionReport report = (*loc)->correct(f.scan);
+    benchmark::DoNotOptimize(report);
+    stages += report.stages;
+    ++corrections;
   }
+  state.counters["stages"] = corrections > 0 ? stages / corrections : 0;  // scorings of the set: 1 + moves
   state.counters["particles"] = (*loc)->particles().size();
   state.counters["threads"] = cv::getNumThreads();
 }

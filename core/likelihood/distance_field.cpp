@@ -72,7 +72,8 @@ Result<DistanceField> DistanceField::build(const LineMap& map, const DistanceFie
   free_space.release();
   const float to_steps = static_cast<float>(options.resolution / options.distance_step);
   const float inside_px = static_cast<float>(options.inside_margin * f.inv_resolution_);
-  f.cells_.resize(static_cast<size_t>(f.width_ * f.height_));
+  // kCellPadding bytes past the last cell: the vector kernels read each cell as a 4-byte word.
+  f.cells_.assign(static_cast<size_t>(f.width_ * f.height_) + kCellPadding, 0);
   for (int y = 0; y < h; ++y) {
     const float* row = dist.ptr<float>(y);
     const uint8_t* in = inside.ptr<uint8_t>(y);

@@ -36,6 +36,8 @@ class DistanceField {
   static constexpr uint8_t kDistanceMask = 0x7F;           // quantized distance, saturating at 127 steps
   static constexpr uint8_t kInsideBit = 0x80;              // deep inside a building
   static constexpr uint8_t kOutsideField = kDistanceMask;  // what a point beyond the field reads
+  // cells() holds this many readable bytes past the last cell (for gathers of 4-byte words).
+  static constexpr int kCellPadding = 4;
 
   // The cell byte at world point p (kOutsideField beyond the field).
   uint8_t quantized_at(double x, double y) const {

@@ -6,6 +6,8 @@
 #include <unordered_set>
 #include <utility>
 
+#include "core/likelihood/lookup_kernels.hpp"
+
 namespace lineloc {
 
 namespace {
@@ -153,23 +155,22 @@ double FieldLikelihood::score(const PreparedScan& scan, const Pose2& pose) const
   const float c = static_cast<float>(std::cos(pose.theta)), s = static_cast<float>(std::sin(pose.theta));
   const float inv_res = static_cast<float>(field_.inv_resolution());
   // Pose translation in field cell units, so the loop is 4 multiply-adds per sample.
-  const float px = static_cast<float>((pose.x - field_.origin().x()) * field_.inv_resolution());
-  const float py = static_cast<float>((pose.y - field_.origin().y()) * field_.inv_resolution());
-  const float cr = c * inv_res, sr = s * inv_res;
-  const long w = field_.width(), h = field_.height();
-  const uint8_t* cells = field_.cells();
-  const float* lut = scan.lut.data();
-  const int n = scan.size();
-  float acc = 0;
-  for (int i = 0; i < n; ++i) {
-    const float gx = px + cr * scan.x[i] - sr * scan.y[i];
-    const float gy = py + sr * scan.x[i] + cr * scan.y[i];
-    const long ix = static_cast<long>(gx), iy = static_cast<long>(gy);
-    const bool inside = gx >= 0 && gy >= 0 && ix < w && iy < h;
-    const uint8_t q = inside ? cells[iy * w + ix] : DistanceField::kOutsideField;
-    acc += scan.weight[i] * lut[scan.lut_offset[i] + q];
-  }
-  return acc * scan.inv_total_weight;
+  lookup::FieldSum a{};
+  a.x = scan.x.data();
+  a.y = scan.y.data();
+  a.weight = scan.weight.data();
+  a.lut_offset = scan.lut_offset.data();
+  a.lut = scan.lut.data();
+  a.n = scan.size();
+  a.px = static_cast<float>((pose.x - field_.origin().x()) * field_.inv_resolution());
+  a.py = static_cast<float>((pose.y - field_.origin().y()) * field_.inv_resolution());
+  a.cr = c * inv_res;
+  a.sr = s * inv_res;
+  a.cells = field_.cells();
+  a.width = field_.width();
+  a.height = field_.height();
+  a.outside_value = DistanceField::kOutsideField;
+  return static_cast<double>(lookup::field_sum(a)) * scan.inv_total_weight;
 }
 
 void FieldLikelihood::score_all(const PreparedScan& scan, std::span<const Pose2> poses, std::span<double> out,

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/likelihood/lookup_kernels.hpp"
+
 namespace lineloc {
 
 SeenMask::SeenMask(const ScanSamples& samples, double half_extent, double cell, double radius)
     : size_(static_cast<int>(std::ceil(2 * half_extent / cell)) + 1),
       inv_cell_(static_cast<float>(1.0 / cell)),
       centre_(static_cast<float>(half_extent / cell)) {
-  bits_.assign(static_cast<size_t>(size_) * static_cast<size_t>(size_), 0);
+  // Bytes past the last cell: the vector kernel reads each cell as a 4-byte word.
+  bits_.assign(static_cast<size_t>(size_) * static_cast<size_t>(size_) + 4, 0);
   const int r = static_cast<int>(std::ceil(radius / cell));
   const double r2 = (radius / cell) * (radius / cell);
   for (const ScanSample& s : samples.samples) {
@@ -32,18 +35,19 @@ double SeenMask::share_seen(const std::vector<float>& xs, const std::vector<floa
   if (n == 0 || size_ == 0) return 0.0;
   // Robot frame r = R^T (q - t), in cell units, rounded to the nearest cell (+ 0.5, then truncation: the
   // range test before it keeps the value non-negative, and lround's call cost dominated the loop).
-  const float c = static_cast<float>(std::cos(pose.theta)), sn = static_cast<float>(std::sin(pose.theta));
-  const float tx = static_cast<float>(pose.x), ty = static_cast<float>(pose.y);
-  const float off = centre_ + 0.5f, limit = static_cast<float>(size_);
-  int seen = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const float dx = xs[i] - tx, dy = ys[i] - ty;
-    const float gx = (c * dx + sn * dy) * inv_cell_ + off;
-    const float gy = (-sn * dx + c * dy) * inv_cell_ + off;
-    if (!(gx >= 0 && gy >= 0 && gx < limit && gy < limit)) continue;
-    seen += bits_[static_cast<size_t>(gy) * static_cast<size_t>(size_) + static_cast<size_t>(gx)];
-  }
-  return static_cast<double>(seen) / static_cast<double>(n);
+  lookup::MaskCount a{};
+  a.xs = xs.data();
+  a.ys = ys.data();
+  a.n = static_cast<int>(n);
+  a.c = static_cast<float>(std::cos(pose.theta));
+  a.s = static_cast<float>(std::sin(pose.theta));
+  a.tx = static_cast<float>(pose.x);
+  a.ty = static_cast<float>(pose.y);
+  a.inv_cell = inv_cell_;
+  a.offset = centre_ + 0.5f;
+  a.bits = bits_.data();
+  a.size = size_;
+  return static_cast<double>(lookup::mask_count(a)) / static_cast<double>(n);
 }
 
 }  // namespace lineloc

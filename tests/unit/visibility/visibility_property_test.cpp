@@ -83,7 +83,11 @@ std::string describe_case(const std::vector<Segment>& walls, const Vec2& v, doub
 
 // Checks output invariants, every sample, and the total length for one query.
 void check_query(const std::vector<Segment>& walls, const Vec2& v, double range, Tally& tally) {
-  const Result<SegmentIndex> index = SegmentIndex::build(walls, {.cell_size = 4.0});
+  // The index's cell size sets which walls a query reads and in what order they reach the horizon, so it
+  // takes turns: from cells much smaller than a wall to cells holding most of the map.
+  constexpr double kCellSizes[] = {4.0, 0.7, 2.5, 12.0};
+  const double cell_size = kCellSizes[tally.queries % 4];
+  const Result<SegmentIndex> index = SegmentIndex::build(walls, {.cell_size = cell_size});
   ASSERT_TRUE(index.ok());
   static VisibilityWorkspace workspace;  // reused across maps, as callers do
   static std::vector<VisiblePiece> pieces;
@@ -99,7 +103,8 @@ void check_query(const std::vector<Segment>& walls, const Vec2& v, double range,
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const VisiblePiece& p = pieces[i];
     ASSERT_LT(p.segment, walls.size());
-    ASSERT_TRUE(0 <= p.t0 && p.t0 < p.t1 && p.t1 <= 1) << describe_case(walls, v, range);
+    ASSERT_TRUE(0 <= p.t0 && p.t0 < p.t1 && p.t1 <= 1)
+        << describe_case(walls, v, range) << " cell " << cell_size;
     if (i > 0) {
       ASSERT_LE(pieces[i - 1].segment, p.segment);
       if (pieces[i - 1].segment == p.segment) {
@@ -128,14 +133,15 @@ void check_query(const std::vector<Segment>& walls, const Vec2& v, double range,
       const bool stable = reference_visible(plain, w, t - dt, pv, range) == expected &&
                           reference_visible(plain, w, t + dt, pv, range) == expected;
       ASSERT_FALSE(stable) << "wall " << w << " t " << t << " reference says " << expected << "; "
-                           << describe_case(walls, v, range);
+                           << describe_case(walls, v, range) << " cell " << cell_size;
       ++tally.excused;
     }
     reference_length += len * seen / kSamplesPerWall;
     // Midpoint rule: only cells holding a boundary of the visible set err, by at most one cell each.
     length_bound += 2.0 * std::max(1, pieces_per_wall[w]) * len / kSamplesPerWall;
   }
-  ASSERT_NEAR(algorithm_length, reference_length, length_bound) << describe_case(walls, v, range);
+  ASSERT_NEAR(algorithm_length, reference_length, length_bound)
+      << describe_case(walls, v, range) << " cell " << cell_size;
 }
 
 Vec2 lattice(std::mt19937& rng, int n) {
