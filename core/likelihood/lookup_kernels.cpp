@@ -1,6 +1,9 @@
 #include "core/likelihood/lookup_kernels.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
+#define LINELOC_LOOKUP_AVX2 1
 #include <immintrin.h>
+#endif
 
 namespace lineloc::lookup {
 
@@ -47,6 +50,7 @@ float field_sum_portable(const FieldSum& a) {
   return combine(lanes, tail);
 }
 
+#ifdef LINELOC_LOOKUP_AVX2
 __attribute__((target("avx2"))) float field_sum_avx2(const FieldSum& a) {
   const auto wf = static_cast<float>(a.width), hf = static_cast<float>(a.height);
   const __m256 px = _mm256_set1_ps(a.px), py = _mm256_set1_ps(a.py), cr = _mm256_set1_ps(a.cr),
@@ -81,6 +85,9 @@ __attribute__((target("avx2"))) float field_sum_avx2(const FieldSum& a) {
   for (; i < a.n; ++i) tail += field_term(a, wf, hf, i);
   return combine(lanes, tail);
 }
+#else
+float field_sum_avx2(const FieldSum& a) { return field_sum_portable(a); }
+#endif
 
 int mask_count_portable(const MaskCount& a) {
   const auto limit = static_cast<float>(a.size);
@@ -89,6 +96,7 @@ int mask_count_portable(const MaskCount& a) {
   return seen;
 }
 
+#ifdef LINELOC_LOOKUP_AVX2
 __attribute__((target("avx2"))) int mask_count_avx2(const MaskCount& a) {
   const auto limit = static_cast<float>(a.size);
   const __m256 c = _mm256_set1_ps(a.c), s = _mm256_set1_ps(a.s), ns = _mm256_set1_ps(-a.s),
@@ -121,10 +129,17 @@ __attribute__((target("avx2"))) int mask_count_avx2(const MaskCount& a) {
   for (; i < a.n; ++i) seen += mask_term(a, limit, i);
   return seen;
 }
+#else
+int mask_count_avx2(const MaskCount& a) { return mask_count_portable(a); }
+#endif
 
 bool avx2_available() {
+#ifdef LINELOC_LOOKUP_AVX2
   static const bool available = __builtin_cpu_supports("avx2");
   return available;
+#else
+  return false;  // not an x86 CPU: the portable forms only
+#endif
 }
 
 float field_sum(const FieldSum& a) {

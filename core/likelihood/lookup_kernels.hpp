@@ -1,7 +1,8 @@
 // Internal to the likelihood (not a public API): the two inner loops every particle runs at every scan,
 // FieldLikelihood::score (a table lookup per scan sample) and SeenMask::share_seen (a bit per visible wall
 // sample). Each has a portable form and an AVX2 form (eight samples at a time, the cell bytes and table
-// entries fetched by gathers), chosen once at run time by what the CPU supports.
+// entries fetched by gathers), chosen once at run time by what the CPU supports. Built for a CPU that is
+// not x86, the AVX2 names run the portable forms and avx2_available() is false.
 //
 // The two forms give bit-identical results, so a replay does not depend on the machine: they run the
 // same float operations in the same order (no fused multiply-adds: the AVX2 form is compiled without FMA,
