@@ -243,7 +243,10 @@ int run(const Args& args) {
   if (Status s = writer->flush(); !s.ok()) spdlog::warn("state: {}", s.error().message);
   (*server)->stop();
   server_thread.join();
-  server->reset();
+  (*server)->remove_socket();
+  // The daemon's threads publish poses and live views into the server until they stop, so it is
+  // destroyed after them. Destroying it first (as before) let a pose published in between write into
+  // freed memory and to a closed descriptor: linelocd crashed at exit in CI (SIGSEGV after "stopped").
   const bool stopped = (*daemon)->stop_within(0.8);
   log_summary((*daemon)->status());
   if (!stopped) {
@@ -252,6 +255,7 @@ int run(const Args& args) {
     spdlog::default_logger()->flush();
     std::_Exit(exit_code);
   }
+  server->reset();
   if (Status s = (*daemon)->finish_recording(); !s.ok()) spdlog::error("record: {}", s.error().message);
   spdlog::info("stopped");
   return exit_code;

@@ -61,6 +61,8 @@ PoseServer::~PoseServer() {
   remove_socket_file(listen_);
 }
 
+void PoseServer::remove_socket() const { remove_socket_file(listen_); }
+
 Status PoseServer::open_wakeups() {
   epoll_.reset(::epoll_create1(EPOLL_CLOEXEC));
   if (!epoll_.valid()) return Error{"epoll_create1: " + last_errno_text()};

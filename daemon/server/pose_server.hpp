@@ -65,6 +65,9 @@ class PoseServer final : public LiveViewSink {
   int clients() const { return clients_.load(std::memory_order_relaxed); }
   const std::string& socket_path() const { return options_.socket_path; }
   bool from_systemd() const { return listen_.from_systemd; }
+  // Removes the socket file (the destructor does too). For shutdown: run() has returned, clients must see
+  // the daemon gone, but threads that publish may still be stopping, so the server must outlive them.
+  void remove_socket() const;
 
  private:
   PoseServer(ServerOptions options, PoseService& service, ListenSocket listen);
