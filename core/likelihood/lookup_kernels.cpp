@@ -37,6 +37,20 @@ inline int mask_term(const MaskCount& a, float limit, int i) {
   return a.bits[static_cast<long>(static_cast<int>(gy)) * a.size + static_cast<int>(gx)];
 }
 
+#ifdef LINELOC_LOOKUP_AVX2
+// All ones in the lanes where 0 <= g < (w, h) on both axes (false for NaN), as the scalar test.
+__attribute__((target("avx2"))) inline __m256i inside_grid(__m256 gx, __m256 gy, __m256 w, __m256 h) {
+  const __m256 zero = _mm256_setzero_ps();
+  return _mm256_castps_si256(
+      _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(gx, zero, _CMP_GE_OQ), _mm256_cmp_ps(gy, zero, _CMP_GE_OQ)),
+                    _mm256_and_ps(_mm256_cmp_ps(gx, w, _CMP_LT_OQ), _mm256_cmp_ps(gy, h, _CMP_LT_OQ))));
+}
+
+__attribute__((target("avx2"))) inline __m256i cell_index(__m256 gx, __m256 gy, __m256i stride) {
+  return _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(gy), stride), _mm256_cvttps_epi32(gx));
+}
+#endif
+
 }  // namespace
 
 float field_sum_portable(const FieldSum& a) {
@@ -54,8 +68,7 @@ float field_sum_portable(const FieldSum& a) {
 __attribute__((target("avx2"))) float field_sum_avx2(const FieldSum& a) {
   const auto wf = static_cast<float>(a.width), hf = static_cast<float>(a.height);
   const __m256 px = _mm256_set1_ps(a.px), py = _mm256_set1_ps(a.py), cr = _mm256_set1_ps(a.cr),
-               sr = _mm256_set1_ps(a.sr), zero = _mm256_setzero_ps(), w8 = _mm256_set1_ps(wf),
-               h8 = _mm256_set1_ps(hf);
+               sr = _mm256_set1_ps(a.sr), w8 = _mm256_set1_ps(wf), h8 = _mm256_set1_ps(hf);
   const __m256i stride = _mm256_set1_epi32(static_cast<int>(a.width)), low_byte = _mm256_set1_epi32(0xFF),
                 outside = _mm256_set1_epi32(a.outside_value);
   const int* cells = reinterpret_cast<const int*>(a.cells);
@@ -65,12 +78,8 @@ __attribute__((target("avx2"))) float field_sum_avx2(const FieldSum& a) {
     const __m256 x = _mm256_loadu_ps(a.x + i), y = _mm256_loadu_ps(a.y + i);
     const __m256 gx = _mm256_sub_ps(_mm256_add_ps(px, _mm256_mul_ps(cr, x)), _mm256_mul_ps(sr, y));
     const __m256 gy = _mm256_add_ps(_mm256_add_ps(py, _mm256_mul_ps(sr, x)), _mm256_mul_ps(cr, y));
-    const __m256 inside =
-        _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(gx, zero, _CMP_GE_OQ), _mm256_cmp_ps(gy, zero, _CMP_GE_OQ)),
-                      _mm256_and_ps(_mm256_cmp_ps(gx, w8, _CMP_LT_OQ), _mm256_cmp_ps(gy, h8, _CMP_LT_OQ)));
-    const __m256i in = _mm256_castps_si256(inside);
-    const __m256i index =
-        _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(gy), stride), _mm256_cvttps_epi32(gx));
+    const __m256i in = inside_grid(gx, gy, w8, h8);
+    const __m256i index = cell_index(gx, gy, stride);
     // A word at each sample's cell (lanes outside the field read nothing); its low byte is the cell.
     const __m256i word = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), cells, index, in, 1);
     const __m256i q = _mm256_blendv_epi8(outside, _mm256_and_si256(word, low_byte), in);
@@ -101,7 +110,7 @@ __attribute__((target("avx2"))) int mask_count_avx2(const MaskCount& a) {
   const auto limit = static_cast<float>(a.size);
   const __m256 c = _mm256_set1_ps(a.c), s = _mm256_set1_ps(a.s), ns = _mm256_set1_ps(-a.s),
                tx = _mm256_set1_ps(a.tx), ty = _mm256_set1_ps(a.ty), inv = _mm256_set1_ps(a.inv_cell),
-               off = _mm256_set1_ps(a.offset), zero = _mm256_setzero_ps(), lim = _mm256_set1_ps(limit);
+               off = _mm256_set1_ps(a.offset), lim = _mm256_set1_ps(limit);
   const __m256i stride = _mm256_set1_epi32(a.size), low_byte = _mm256_set1_epi32(0xFF);
   const int* bits = reinterpret_cast<const int*>(a.bits);
   __m256i count = _mm256_setzero_si256();
@@ -113,12 +122,8 @@ __attribute__((target("avx2"))) int mask_count_avx2(const MaskCount& a) {
         _mm256_add_ps(_mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(c, dx), _mm256_mul_ps(s, dy)), inv), off);
     const __m256 gy =
         _mm256_add_ps(_mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(ns, dx), _mm256_mul_ps(c, dy)), inv), off);
-    const __m256 inside =
-        _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(gx, zero, _CMP_GE_OQ), _mm256_cmp_ps(gy, zero, _CMP_GE_OQ)),
-                      _mm256_and_ps(_mm256_cmp_ps(gx, lim, _CMP_LT_OQ), _mm256_cmp_ps(gy, lim, _CMP_LT_OQ)));
-    const __m256i in = _mm256_castps_si256(inside);
-    const __m256i index =
-        _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(gy), stride), _mm256_cvttps_epi32(gx));
+    const __m256i in = inside_grid(gx, gy, lim, lim);
+    const __m256i index = cell_index(gx, gy, stride);
     const __m256i word = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), bits, index, in, 1);
     count = _mm256_add_epi32(count, _mm256_and_si256(word, low_byte));  // lanes outside gathered 0
   }
