@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/camera/debayer.hpp"
+#include "core/stereo/column_fit.hpp"
 #include "core/stereo/disparity_matcher.hpp"
 #include "core/stereo/reprojection.hpp"
 #include "core/stereo/stereo_rectifier.hpp"
@@ -25,7 +26,7 @@ struct ImageScanBuilder::Workspace {
   cv::Mat left_bgr, right_bgr, scratch;
   cv::Mat left_rect, right_rect;
   cv::Mat left_gray, right_gray;
-  cv::Mat disparity;
+  cv::Mat disparity, fitted, sigma_factor;
   cv::Mat probability;
   ClassifierWorkspace classifier;
   std::vector<StereoPoint> points;
@@ -117,8 +118,12 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, Disparit
   double t4 = clock();
   ws.times.classify += t4 - t3;
 
-  if (Status s = reproject_disparity(ws.disparity, im.rectifier.geometry(), im.options.stereo.reprojection,
-                                     ws.points);
+  const ReprojectionOptions& ro = im.options.stereo.reprojection;
+  if (Status s = fit_disparity_columns(ws.disparity, im.options.stereo.column_fit, ro.stride, ws.fitted,
+                                       ws.sigma_factor);
+      !s.ok())
+    return s;
+  if (Status s = reproject_disparity(ws.fitted, im.rectifier.geometry(), ro, ws.points, &ws.sigma_factor);
       !s.ok())
     return s;
   const Eigen::Isometry3f base_from_cam = base_from_camera(im.camera, view.pan, view.tilt).cast<float>();

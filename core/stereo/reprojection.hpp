@@ -38,7 +38,10 @@ struct StereoPoint {
 // ((u - cx) Z / f, (v - cy) Z / f, Z), rotated back into camera 1 by R1^T; points with Z outside
 // [min_range, max_range] are dropped. `points` is cleared and refilled: it allocates only when its capacity
 // is short. Fails on a disparity that is not CV_32FC1 of geometry.size, or on invalid options.
+// `sigma_factor`, when given (CV_32FC1 of the same size, e.g. from fit_disparity_columns), scales each
+// point's range sigma.
 Status reproject_disparity(const cv::Mat& measured, const RectifiedGeometry& geometry,
-                           const ReprojectionOptions& options, std::vector<StereoPoint>& points);
+                           const ReprojectionOptions& options, std::vector<StereoPoint>& points,
+                           const cv::Mat* sigma_factor = nullptr);
 
 }  // namespace lineloc

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/common/result.hpp"
+#include "core/stereo/column_fit.hpp"
 #include "core/stereo/disparity_options.hpp"
 #include "core/stereo/reprojection.hpp"
 
@@ -14,6 +15,7 @@ struct StereoOptions {
   // fewer pixels for the matcher and the classifier; 64 disparities still reach ~1.9 m.
   double scale = 0.5;
   DisparityOptions disparity;
+  ColumnFitOptions column_fit;  // lines fitted to each column's disparities before reprojection
   ReprojectionOptions reprojection;
 };
 

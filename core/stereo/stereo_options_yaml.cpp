@@ -65,6 +65,7 @@ Result<StereoOptions> stereo_options_from_yaml(const YAML::Node& node, const std
   if (!node || node.IsNull()) return o;
   DisparityOptions& d = o.disparity;
   ReprojectionOptions& r = o.reprojection;
+  ColumnFitOptions& c = o.column_fit;
   const StereoTable top{{"scale", &o.scale}};
   const std::map<std::string, StereoTable> sections{
       {"disparity",
@@ -84,6 +85,14 @@ Result<StereoOptions> stereo_options_from_yaml(const YAML::Node& node, const std
         {"wls_sigma", &d.wls_sigma},
         {"wls_min_confidence", &d.wls_min_confidence},
         {"fill_median", &d.fill_median}}},
+      {"column_fit",
+       {{"enabled", &c.enabled},
+        {"max_jump_px", &c.max_jump_px},
+        {"max_gap_px", &c.max_gap_px},
+        {"min_run_px", &c.min_run_px},
+        {"max_rms_px", &c.max_rms_px},
+        {"correlation_px", &c.correlation_px},
+        {"min_sigma_factor", &c.min_sigma_factor}}},
       {"reprojection",
        {{"min_range", &r.min_range},
         {"max_range", &r.max_range},

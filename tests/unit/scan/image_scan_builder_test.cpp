@@ -109,9 +109,24 @@ TEST(ImageScanBuilder, PlaneAtFiveMetresLandsFiveMetresAhead) {
   std::nth_element(left.begin(), left.begin() + left.size() / 2, left.end());
   EXPECT_NEAR(ahead[ahead.size() / 2], 5.05, 0.1);  // depth 5 m plus the camera's 0.05 m ahead of the axis
   EXPECT_NEAR(left[left.size() / 2], 5.05, 0.1);
-  // Each point carries its depth sigma Z^2 sigma_d / (f B) at the rectified f: 25 * 0.25 / (250 * 0.24).
+  // A measured point's depth sigma is Z^2 sigma_d / (f B) at the rectified f: 25 * 0.25 / (250 * 0.24). The
+  // plane's columns are fitted with lines, which leaves a fraction of that, never below min_sigma_factor.
+  const double measured_sigma = 25.0 * 0.25 / 60.0;
   std::nth_element(sigma.begin(), sigma.begin() + sigma.size() / 2, sigma.end());
-  EXPECT_NEAR(sigma[sigma.size() / 2], 25.0 * 0.25 / 60.0, 0.01);
+  EXPECT_LT(sigma[sigma.size() / 2], 0.5 * measured_sigma);
+  EXPECT_GE(*std::min_element(sigma.begin(), sigma.end()),
+            0.99 * ColumnFitOptions{}.min_sigma_factor * measured_sigma);
+
+  ImageScanOptions unfitted = full_resolution();
+  unfitted.stereo.column_fit.enabled = false;
+  auto raw_builder = ImageScanBuilder::create(small_rig(), unfitted, nullptr);
+  ASSERT_TRUE(raw_builder.ok());
+  auto raw_scan = (*raw_builder)->build(views, 12.5, serial_executor(), fake_clock);
+  ASSERT_TRUE(raw_scan.ok());
+  sigma.clear();
+  for (const ScanPoint& p : raw_scan->points) sigma.push_back(p.range_sigma);
+  std::nth_element(sigma.begin(), sigma.begin() + sigma.size() / 2, sigma.end());
+  EXPECT_NEAR(sigma[sigma.size() / 2], measured_sigma, 0.01);
 }
 
 TEST(ImageScanBuilder, SerialAndParallelRunsGiveTheSamePoints) {

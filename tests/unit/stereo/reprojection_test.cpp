@@ -75,6 +75,27 @@ TEST(Reprojection, RotatesBackIntoCameraOneAndReusesCapacity) {
   }
 }
 
+TEST(Reprojection, SigmaFactorsScaleEachPointsRangeSigma) {
+  const RectifiedGeometry g = geometry();
+  cv::Mat d(g.size, CV_32FC1, cv::Scalar(10.0f));
+  cv::Mat factor(g.size, CV_32FC1, cv::Scalar(1.0f));
+  factor.at<float>(4, 6) = 0.25f;
+  ReprojectionOptions o;
+  o.stride = 2;
+  o.sigma_disparity_px = 0.5;
+  std::vector<StereoPoint> pts;
+  ASSERT_TRUE(reproject_disparity(d, g, o, pts, &factor).ok());
+  int scaled = 0;
+  for (const StereoPoint& p : pts) {
+    const double expected = (p.u == 6 && p.v == 4 ? 0.25 : 1.0) * 0.5;  // Z^2 sigma_d / (f B) = 0.5
+    ASSERT_NEAR(p.range_sigma, expected, 1e-5);
+    scaled += p.u == 6 && p.v == 4;
+  }
+  EXPECT_EQ(scaled, 1);
+  cv::Mat small(4, 4, CV_32FC1, cv::Scalar(1.0f));
+  EXPECT_FALSE(reproject_disparity(d, g, o, pts, &small).ok());
+}
+
 TEST(Reprojection, RejectsWrongInputs) {
   const RectifiedGeometry g = geometry();
   std::vector<StereoPoint> pts;

@@ -30,7 +30,8 @@ TEST(StereoOptionsYaml, AbsentSectionGivesValidOutdoorDefaults) {
 TEST(StereoOptionsYaml, ReadsEveryGroup) {
   auto o = parse_stereo_options(
       "stereo:\n  scale: 1.0\n  disparity: {mode: hh, num_disparities: 128, block_size: 7, wls: true, "
-      "wls_lambda: 4000}\n  reprojection: {min_range: 3, max_range: 25, stride: 2}\n");
+      "wls_lambda: 4000}\n  reprojection: {min_range: 3, max_range: 25, stride: 2}\n"
+      "  column_fit: {enabled: false, min_run_px: 20, correlation_px: 8}\n");
   ASSERT_TRUE(o.ok()) << o.error().message;
   EXPECT_EQ(o->scale, 1.0);
   EXPECT_EQ(o->disparity.mode, SgbmMode::kHH);
@@ -40,6 +41,9 @@ TEST(StereoOptionsYaml, ReadsEveryGroup) {
   EXPECT_EQ(o->disparity.wls_lambda, 4000.0);
   EXPECT_EQ(o->reprojection.min_range, 3.0);
   EXPECT_EQ(o->reprojection.stride, 2);
+  EXPECT_FALSE(o->column_fit.enabled);
+  EXPECT_EQ(o->column_fit.min_run_px, 20);
+  EXPECT_EQ(o->column_fit.correlation_px, 8.0);
 }
 
 TEST(StereoOptionsYaml, ErrorsNameTheLineAndKeyPath) {
@@ -53,6 +57,8 @@ TEST(StereoOptionsYaml, ErrorsNameTheLineAndKeyPath) {
   expect_stereo_error("stereo:\n  scale: 0.3\n", "stereo.scale");
   expect_stereo_error("stereo:\n  reprojection: {min_range: 5, max_range: 4}\n",
                       "stereo.reprojection.max_range");
+  expect_stereo_error("stereo:\n  column_fit: {min_run_px: 1}\n", "stereo.column_fit.min_run_px");
+  expect_stereo_error("stereo:\n  column_fit: {max_rms: 1}\n", "stereo.column_fit.max_rms: unknown key");
   expect_stereo_error("stereo:\n  disparity: [1, 2]\n", "stereo.disparity: expected a mapping");
   expect_stereo_error("stereo:\n  scale: [1]\n", "stereo.scale: expected a scalar");
 }
