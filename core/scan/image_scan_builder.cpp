@@ -119,17 +119,22 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, Disparit
   ws.times.classify += t4 - t3;
 
   const ReprojectionOptions& ro = im.options.stereo.reprojection;
+  const Eigen::Isometry3d base_from_cam = base_from_camera(im.camera, view.pan, view.tilt);
+  const RectifiedGeometry& rg = im.rectifier.geometry();
+  ColumnGeometry cg{rg.f, rg.cx, rg.cy, rg.baseline, {}};
+  const Eigen::Vector3d up_cam = base_from_cam.rotation().transpose() * Eigen::Vector3d::UnitZ();
+  cg.up = rg.R1 * cv::Vec3d(up_cam.x(), up_cam.y(), up_cam.z());
   if (Status s = fit_disparity_columns(ws.disparity, im.options.stereo.column_fit, ro.stride, ws.fitted,
-                                       ws.sigma_factor);
+                                       ws.sigma_factor, &cg);
       !s.ok())
     return s;
   if (Status s = reproject_disparity(ws.fitted, im.rectifier.geometry(), ro, ws.points, &ws.sigma_factor);
       !s.ok())
     return s;
-  const Eigen::Isometry3f base_from_cam = base_from_camera(im.camera, view.pan, view.tilt).cast<float>();
+  const Eigen::Isometry3f base_from_cam_f = base_from_cam.cast<float>();
   ws.out.clear();
   for (const StereoPoint& p : ws.points) {
-    const Eigen::Vector3f b = base_from_cam * Eigen::Vector3f(p.xyz[0], p.xyz[1], p.xyz[2]);
+    const Eigen::Vector3f b = base_from_cam_f * Eigen::Vector3f(p.xyz[0], p.xyz[1], p.xyz[2]);
     float building = 1.0f;
     if (im.classifier) {
       const int r = std::min(p.v / window, ws.probability.rows - 1);

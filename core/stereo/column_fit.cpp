@@ -17,6 +17,7 @@ Status validate(const ColumnFitOptions& o) {
     return Error{"correlation_px: must be finite and >= 1"};
   if (!(o.min_sigma_factor > 0 && o.min_sigma_factor <= 1))
     return Error{"min_sigma_factor: must be in (0, 1]"};
+  if (!(o.max_slant > 0) || !std::isfinite(o.max_slant)) return Error{"max_slant: must be finite and > 0"};
   return ok_status();
 }
 
@@ -75,6 +76,22 @@ float recent_median(const std::vector<float>& ds) {
   return std::max(std::min(a, b), std::min(std::max(a, b), c));
 }
 
+// True when the line's points between rows v0 and v1 of column u rise at least 1 per max_slant of
+// horizontal run (see ColumnFitOptions::max_slant); always true without a geometry.
+bool steep_enough(const ColumnGeometry* g, double max_slant, int u, double v0, double d0, double v1,
+                  double d1) {
+  if (!g) return true;
+  if (!(d0 > 0 && d1 > 0)) return false;
+  auto point = [&](double v, double d) {
+    const double z = g->f * g->baseline / d;
+    return cv::Vec3d((u - g->cx) * z / g->f, (v - g->cy) * z / g->f, z);
+  };
+  const cv::Vec3d delta = point(v1, d1) - point(v0, d0);
+  const double rise = delta.dot(g->up);
+  const double run = cv::norm(delta - rise * g->up);
+  return run <= max_slant * std::abs(rise);
+}
+
 struct Range {
   size_t b, e;
 };
@@ -82,7 +99,8 @@ struct Range {
 // Fits one run of a column: a line where one fits, else the run is cut where two lines fit it best and each
 // part is tried again. Writes fitted disparities and sigma factors for the pixels of accepted lines.
 void fit_run(const std::vector<float>& vs, const std::vector<float>& ds, const RunSums& sums,
-             const ColumnFitOptions& o, int u, cv::Mat& fitted, cv::Mat& factor, std::vector<Range>& stack) {
+             const ColumnFitOptions& o, const ColumnGeometry* g, int u, cv::Mat& fitted, cv::Mat& factor,
+             std::vector<Range>& stack) {
   const size_t min_run = static_cast<size_t>(o.min_run_px);
   stack.clear();
   stack.push_back({0, vs.size()});
@@ -94,7 +112,9 @@ void fit_run(const std::vector<float>& vs, const std::vector<float>& ds, const R
     double worst = 0;
     for (size_t i = r.b; i < r.e; ++i) worst = std::max(worst, std::abs(ds[i] - line.at(vs[i])));
     const double rms = std::sqrt(line.sse / line.n);
-    if (rms <= o.max_rms_px && worst <= 3 * o.max_rms_px && line.cvv > 0) {
+    const double v0 = vs[r.b], v1 = vs[r.e - 1];
+    if (rms <= o.max_rms_px && worst <= 3 * o.max_rms_px && line.cvv > 0 &&
+        steep_enough(g, o.max_slant, u, v0, line.at(v0), v1, line.at(v1))) {
       for (size_t i = r.b; i < r.e; ++i) {
         const double dv = vs[i] - line.mean_v;
         const double f = std::sqrt(o.correlation_px * (1.0 / line.n + dv * dv / line.cvv));
@@ -120,7 +140,7 @@ void fit_run(const std::vector<float>& vs, const std::vector<float>& ds, const R
 }  // namespace
 
 Status fit_disparity_columns(const cv::Mat& measured, const ColumnFitOptions& o, int stride, cv::Mat& fitted,
-                             cv::Mat& sigma_factor) {
+                             cv::Mat& sigma_factor, const ColumnGeometry* geometry) {
   if (Status s = validate(o); !s.ok()) return Error{"column fit options: " + s.error().message};
   if (measured.type() != CV_32FC1) return Error{"column fit: disparity must be CV_32FC1"};
   if (stride < 1) return Error{"column fit: stride must be >= 1"};
@@ -134,7 +154,7 @@ Status fit_disparity_columns(const cv::Mat& measured, const ColumnFitOptions& o,
   auto flush = [&](int u) {
     if (vs.size() >= static_cast<size_t>(o.min_run_px)) {
       sums.reset(vs, ds);
-      fit_run(vs, ds, sums, o, u, fitted, sigma_factor, stack);
+      fit_run(vs, ds, sums, o, geometry, u, fitted, sigma_factor, stack);
     }
     vs.clear();
     ds.clear();

@@ -30,6 +30,18 @@ struct ColumnFitOptions {
   // sigma_d sqrt(correlation_px (1/n + (v - mean v)^2 / Svv)), and never below min_sigma_factor sigma_d.
   double correlation_px = 5.0;
   double min_sigma_factor = 0.2;
+  // With the view's geometry known, a line is kept only if its points rise at least 1 m per max_slant
+  // metres they run horizontally: a column of a vertical wall does (it runs sideways only by the small
+  // lean of an off-centre column in a tilted view, times the wall's obliquity), while a ramp along the
+  // ray (the ground, a roof, disparity bleeding into the sky) does not, and fitted would become a
+  // confident streak.
+  double max_slant = 1.0;
+};
+
+// The rectified view's pinhole and which way is up in it, for the slant test.
+struct ColumnGeometry {
+  double f = 0, cx = 0, cy = 0, baseline = 0;
+  cv::Vec3d up{0, -1, 0};  // unit vector: the base frame's up in the rectified camera frame
 };
 
 Status validate(const ColumnFitOptions& options);
@@ -39,7 +51,9 @@ Status validate(const ColumnFitOptions& options);
 // disparity's sigma over the measured one's, 1 where a pixel kept its measurement). Only every stride-th
 // column is fitted (the columns reprojection reads); the others are copied. With options.enabled false,
 // fitted is measured and sigma_factor is 1.
+// `geometry`, when given, enables the slant test.
 Status fit_disparity_columns(const cv::Mat& measured, const ColumnFitOptions& options, int stride,
-                             cv::Mat& fitted, cv::Mat& sigma_factor);
+                             cv::Mat& fitted, cv::Mat& sigma_factor,
+                             const ColumnGeometry* geometry = nullptr);
 
 }  // namespace lineloc

@@ -19,7 +19,7 @@ cv::Mat plane(cv::Size size, double a, double b, double c) {
   return d;
 }
 
-void add_noise(cv::Mat& d, double sigma, unsigned seed) {
+void add_disparity_noise(cv::Mat& d, double sigma, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, sigma);
   for (int v = 0; v < d.rows; ++v)
@@ -42,7 +42,7 @@ double rms_error(const cv::Mat& got, const cv::Mat& truth, int u) {
 TEST(ColumnFit, ANoisyFacadeColumnComesBackNearItsPlane) {
   const cv::Mat truth = plane({8, 200}, 0.01, 0.004, 4.7);  // a facade about 25 m away at f B = 118 px m
   cv::Mat noisy = truth.clone();
-  add_noise(noisy, 0.22, 1);
+  add_disparity_noise(noisy, 0.22, 1);
   cv::Mat fitted, factor;
   ASSERT_TRUE(fit_disparity_columns(noisy, ColumnFitOptions{}, 1, fitted, factor).ok());
   for (int u = 0; u < truth.cols; ++u) {
@@ -61,7 +61,7 @@ TEST(ColumnFit, AStepAndAKinkAreCutNotSmoothedOver) {
   cv::Mat d(240, 1, CV_32FC1);
   for (int v = 0; v < 240; ++v) d.at<float>(v, 0) = v < 80 ? 4.0f : v < 160 ? 9.0f : 9.0f + 0.1f * (v - 159);
   const cv::Mat truth = d.clone();
-  add_noise(d, 0.2, 2);
+  add_disparity_noise(d, 0.2, 2);
   cv::Mat fitted, factor;
   ASSERT_TRUE(fit_disparity_columns(d, ColumnFitOptions{}, 1, fitted, factor).ok());
   EXPECT_LT(rms_error(fitted, truth, 0), 0.1);
@@ -97,7 +97,7 @@ TEST(ColumnFit, ClutterAndShortRunsKeepTheirMeasurements) {
 
 TEST(ColumnFit, OnlyEveryStrideThColumnIsFittedAndDisabledCopies) {
   cv::Mat d = plane({6, 120}, 0.0, 0.01, 5.0);
-  add_noise(d, 0.2, 4);
+  add_disparity_noise(d, 0.2, 4);
   cv::Mat fitted, factor;
   ASSERT_TRUE(fit_disparity_columns(d, ColumnFitOptions{}, 3, fitted, factor).ok());
   for (int u = 0; u < 6; ++u) {
@@ -109,6 +109,33 @@ TEST(ColumnFit, OnlyEveryStrideThColumnIsFittedAndDisabledCopies) {
   ASSERT_TRUE(fit_disparity_columns(d, off, 1, fitted, factor).ok());
   EXPECT_EQ(cv::countNonZero(fitted != d), 0);
   EXPECT_EQ(cv::countNonZero(factor != 1.0f), 0);
+}
+
+TEST(ColumnFit, WithTheViewsGeometryOnlyRunsThatRiseLikeAWallAreFitted) {
+  // A level camera (y down, so up is -y) 1.2 m above flat ground: the ground's disparity grows along the
+  // column (d = B (v - cy) / h) as steadily as a wall's line would, but its points run along the ray.
+  ColumnGeometry g;
+  g.f = 500;
+  g.cx = 0;
+  g.cy = 100;
+  g.baseline = 0.24;
+  g.up = {0, -1, 0};
+  cv::Mat d(240, 2, CV_32FC1, cv::Scalar(kInvalid));
+  for (int v = 0; v < 100; ++v)
+    d.at<float>(v, 0) = static_cast<float>(g.f * g.baseline / 10.0);  // a wall 10 m ahead
+  for (int v = 110; v < 160; ++v) d.at<float>(v, 1) = static_cast<float>(g.baseline * (v - g.cy) / 1.2);
+  const cv::Mat truth = d.clone();
+  add_disparity_noise(d, 0.1, 5);
+  cv::Mat fitted, factor;
+  ASSERT_TRUE(fit_disparity_columns(d, ColumnFitOptions{}, 1, fitted, factor).ok());
+  EXPECT_LT(factor.at<float>(135, 1), 1.0f);  // without the geometry the ground is fitted like a wall
+  ASSERT_TRUE(fit_disparity_columns(d, ColumnFitOptions{}, 1, fitted, factor, &g).ok());
+  EXPECT_LT(rms_error(fitted, truth, 0), 0.05);  // the wall is
+  EXPECT_LT(factor.at<float>(50, 0), 0.5f);
+  for (int v = 110; v < 160; ++v) {  // the ground is not
+    EXPECT_EQ(fitted.at<float>(v, 1), d.at<float>(v, 1)) << "row " << v;
+    EXPECT_EQ(factor.at<float>(v, 1), 1.0f) << "row " << v;
+  }
 }
 
 TEST(ColumnFit, BadInputIsRefused) {
@@ -126,6 +153,9 @@ TEST(ColumnFit, BadInputIsRefused) {
   EXPECT_FALSE(validate(o).ok());
   o = {};
   o.min_sigma_factor = 0;
+  EXPECT_FALSE(validate(o).ok());
+  o = {};
+  o.max_slant = -1;
   EXPECT_FALSE(validate(o).ok());
   EXPECT_TRUE(validate(ColumnFitOptions{}).ok());
 }
