@@ -128,9 +128,7 @@ Status ImageScanBuilder::build_view(const RawView& view, Workspace& ws, Disparit
                                        ws.sigma_factor, &cg);
       !s.ok())
     return s;
-  if (Status s = reproject_disparity(ws.fitted, im.rectifier.geometry(), ro, ws.points, &ws.sigma_factor);
-      !s.ok())
-    return s;
+  if (Status s = reproject_disparity(ws.fitted, rg, ro, ws.points, &ws.sigma_factor); !s.ok()) return s;
   const Eigen::Isometry3f base_from_cam_f = base_from_cam.cast<float>();
   ws.out.clear();
   for (const StereoPoint& p : ws.points) {
