@@ -42,21 +42,27 @@ Status validate(const FieldLikelihoodOptions& o) {
     return Error{"likelihood.unseen_wall_spacing must be in [0.05, 5] metres"};
   if (!(o.unseen_wall_seen_radius > 0 && o.unseen_wall_seen_radius <= 10))
     return Error{"likelihood.unseen_wall_seen_radius must be in (0, 10] metres"};
+  if (Status s = validate(o.building_balance); !s.ok()) return s;
   return ok_status();
 }
 
 FieldLikelihood::FieldLikelihood(const DistanceField& field, const FieldLikelihoodOptions& options)
     : field_(field), options_(options) {}
 
+double FieldLikelihood::combine_sigma(double range_sigma) const {
+  if (options_.quadrature_sigma) return std::hypot(range_sigma, options_.map_sigma);
+  return range_sigma + options_.map_sigma;
+}
+
 double FieldLikelihood::sigma_for_range(double range) const {
   const double stereo =
       range * range * options_.sigma_disparity_px / (options_.focal_px * options_.baseline_m);
-  return std::max(options_.min_sigma, stereo) + options_.map_sigma;
+  return combine_sigma(std::max(options_.min_sigma, stereo));
 }
 
 double FieldLikelihood::sigma_for_sample(const ScanSample& sample) const {
   if (!(sample.range_sigma > 0)) return sigma_for_range(sample.range);
-  return std::max(options_.min_sigma, static_cast<double>(sample.range_sigma)) + options_.map_sigma;
+  return combine_sigma(std::max(options_.min_sigma, static_cast<double>(sample.range_sigma)));
 }
 
 PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sigma_override) const {

@@ -16,6 +16,7 @@
 #include "core/common/executor.hpp"
 #include "core/common/result.hpp"
 #include "core/geometry/types.hpp"
+#include "core/likelihood/building_balance.hpp"
 #include "core/likelihood/distance_field.hpp"
 #include "core/likelihood/scan_samples.hpp"
 
@@ -28,6 +29,12 @@ struct FieldLikelihoodOptions {
   double min_sigma = 0.3;  // metres: floor of the range error
   double map_sigma = 0.3;  // metres added for map drawing error
   double floor = 0.05;     // uniform mixture weight: the likelihood of a sample that matches no wall
+  // How the range error and map_sigma combine: false adds them (sigma = max(min_sigma, sigma_Z) +
+  // map_sigma), true adds them in quadrature as independent errors do (sqrt(max(min_sigma, sigma_Z)^2 +
+  // map_sigma^2)): then a far wall's samples are less blurred against a near wall's, so one badly drawn
+  // building beside the robot does not outweigh the well drawn ones farther off.
+  bool quadrature_sigma = false;
+  BuildingBalanceOptions building_balance;  // applied by the localizer at its predicted estimate
   // Negative evidence: a sample that lands deep inside a building (DistanceField::deep_inside) costs this
   // many nats more than the floor. The camera does not see through walls, so a pose that puts the scan's
   // points inside buildings is wrong, whatever walls its other points happen to touch. Bounded, because a
@@ -95,6 +102,8 @@ class FieldLikelihood {
 
   const DistanceField& field() const { return field_; }
   double sigma_for_range(double range) const;
+  // A range error (metres) combined with map_sigma as quadrature_sigma says.
+  double combine_sigma(double range_sigma) const;
   // The Gaussian's width for one sample: its own range_sigma when known, else sigma_for_range.
   double sigma_for_sample(const ScanSample& sample) const;
 

@@ -10,7 +10,11 @@
 namespace lineloc {
 
 Localizer::Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor)
-    : options_(options), rng_(seed), executor_(executor), history_(options.recovery.stitch_scans) {}
+    : options_(options),
+      rng_(seed),
+      executor_(executor),
+      calibration_(options.odometry_calibration),
+      history_(options.recovery.stitch_scans) {}
 
 Localizer::~Localizer() = default;
 
@@ -21,6 +25,11 @@ Result<std::unique_ptr<Localizer>> Localizer::create(const LineMap& map, const L
   if (!model.ok()) return model.error();
   std::unique_ptr<Localizer> loc(new Localizer(options, seed, executor));
   loc->model_ = std::move(model.value());
+  if (options.likelihood.building_balance.enabled) {
+    auto balance = BuildingBalance::build(map, options.likelihood.building_balance);
+    if (!balance.ok()) return balance.error();
+    loc->balance_ = std::move(*balance);
+  }
   loc->reset(std::nullopt);
   return loc;
 }
@@ -39,13 +48,15 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   w_slow_ = w_fast_ = 0;
   particles_.clear();
   history_.clear();
+  calibration_.drop_interval();
   drop_pending_ = false;
   drop_share_ = 0;
   last_share_ = 0;
   global_audits_left_ = initial ? 0 : options_.recovery.global_audits;
 }
 
-void Localizer::predict(const Pose2& delta) {
+void Localizer::predict(const Pose2& raw_delta) {
+  const Pose2 delta = calibration_.correct(raw_delta);
   history_.advance(delta);
   if (needs_init_) return;  // the start region is searched at the first scan; motion before it is moot
   apply_motion(particles_, delta, options_.motion, rng_);
@@ -463,7 +474,18 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
 
 CorrectionReport Localizer::correct(const OmniScan& scan) {
   CorrectionReport report;
-  const ScanSamples samples = make_scan_samples(scan, options_.samples);
+  ScanSamples samples = make_scan_samples(scan, options_.samples);
+  // Which building each sample belongs to is read at the predicted estimate, and only when one mode holds
+  // the posterior: a spread or multi-modal cloud has no one pose to read it at.
+  if (balance_ && !needs_init_ && particles_.size() > 0) {
+    const Estimate predicted = estimate();
+    if (!predicted.hypotheses.empty() &&
+        predicted.hypotheses.front().weight >= options_.estimate.converged_weight) {
+      const FieldLikelihood field_model(model_->field(), options_.likelihood);
+      balance_->apply(samples, predicted.pose,
+                      [&](const ScanSample& s) { return field_model.sigma_for_sample(s); });
+    }
+  }
   report.samples = static_cast<int>(samples.samples.size());
   if (samples.samples.empty()) {
     report.estimate = estimate();
@@ -471,6 +493,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
   }
   model_->prepare(scan, samples);
   history_.add(samples);
+  const bool seeded = needs_init_;
   if (needs_init_) {
     seed_from_search(samples, report);
     if (needs_init_) {
@@ -567,6 +590,14 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     resample(wanted);
   }
   report.estimate = estimate();
+  {
+    const Estimate& e = report.estimate;
+    const double weight = e.hypotheses.empty() ? 0.0 : e.hypotheses.front().weight;
+    calibration_.observe(e.pose, std::sqrt(std::max(0.0, e.covariance(2, 2))), weight,
+                         seeded || report.injected > 0);
+    report.odometry_drift = calibration_.drift_per_metre();
+    report.odometry_turn_scale = calibration_.turn_scale();
+  }
   last_converged_ = report.estimate.converged;
   if (report.estimate.converged) ever_converged_ = true;
   return report;

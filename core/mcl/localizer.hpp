@@ -13,9 +13,11 @@
 
 #include "core/common/executor.hpp"
 #include "core/common/result.hpp"
+#include "core/likelihood/building_balance.hpp"
 #include "core/map/line_map.hpp"
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/localizer_options.hpp"
+#include "core/mcl/odometry_calibration.hpp"
 #include "core/mcl/particle_set.hpp"
 #include "core/mcl/scan_history.hpp"
 #include "core/scan/omni_scan.hpp"
@@ -37,6 +39,8 @@ struct CorrectionReport {
   size_t challengers = 0;          // places nominated by this scan's search, to be confirmed at the next scan
   double coverage_tracked = 0;     // share of the estimate's visible walls the scan confirms (when tested)
   double coverage_challenger = 0;  // the best challenger's
+  double odometry_drift = 0;       // the odometry calibration's heading drift after this scan, rad/m
+  double odometry_turn_scale = 0;  // ...and its turn scale error
   double visible_wall = std::nan("");  // metres of map wall the estimate sees (NaN: recovery not considered)
   Estimate estimate;
 };
@@ -92,6 +96,7 @@ class Localizer {
   std::mt19937_64 rng_;
   const Executor& executor_;
   std::unique_ptr<SensorModelImpl> model_;
+  std::optional<BuildingBalance> balance_;  // likelihood.building_balance, when enabled
   ParticleSet particles_;
   std::optional<InitialPose> pending_init_;  // region of the next search
   bool needs_init_ = true;
@@ -104,6 +109,7 @@ class Localizer {
   std::vector<double> challenger_score_;  // per challenger: its fit gain over the track, summed over scans
   int challenger_wins_ = 0;               // scans the current challengers have won since their nomination
   int scans_since_search_ = 0;            // corrections since the last search (start or recovery)
+  OdometryCalibration calibration_;       // odometry heading error, learnt from the estimates
   ScanHistory history_;                   // the last recovery.stitch_scans scans
   // A drop of the fit was seen and the search waits until stitch_scans scans have been taken since.
   bool drop_pending_ = false;

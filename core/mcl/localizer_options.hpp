@@ -12,6 +12,7 @@
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/global_search.hpp"
 #include "core/mcl/motion_model.hpp"
+#include "core/mcl/odometry_calibration.hpp"
 #include "core/mcl/resampling.hpp"
 #include "core/scan/local_grid.hpp"
 
@@ -119,6 +120,7 @@ struct LocalizerOptions {
   LocalGridOptions local_grid;  // the paper model's grid
   PaperLikelihoodOptions paper;
   MotionNoise motion;
+  OdometryCalibrationOptions odometry_calibration;  // systematic heading error learnt online
   KldOptions kld;
   TemperingOptions tempering;
   RecoveryOptions recovery;

@@ -186,6 +186,16 @@ TEST(FieldLikelihood, UsesTheSamplesOwnSigmaWhenItHasOne) {
   EXPECT_DOUBLE_EQ(lik.sigma_for_sample(unknown), lik.sigma_for_range(25.0));
   known.range_sigma = 0.01f;  // never narrower than min_sigma
   EXPECT_DOUBLE_EQ(lik.sigma_for_sample(known), o.min_sigma + o.map_sigma);
+  // In quadrature the map's error widens a far sample's Gaussian less than a near one's.
+  FieldLikelihoodOptions q = o;
+  q.quadrature_sigma = true;
+  const FieldLikelihood quad(*field, q);
+  EXPECT_DOUBLE_EQ(quad.sigma_for_sample(known), std::hypot(o.min_sigma, o.map_sigma));
+  known.range_sigma = 2.0f;
+  EXPECT_DOUBLE_EQ(quad.sigma_for_sample(known), std::hypot(2.0, o.map_sigma));
+  EXPECT_DOUBLE_EQ(quad.sigma_for_range(25.0),
+                   std::hypot(lik.sigma_for_range(25.0) - o.map_sigma, o.map_sigma));
+  known.range_sigma = 0.01f;
 
   // A sample 25 m ahead that lands 1.5 m short of the wall: with a 2 m depth sigma it costs far less than
   // under the range formula of the 983 px pair (0.66 m); on the wall both score the same.

@@ -187,6 +187,29 @@ TEST(LocalizerOptionsYaml, SeeThroughKeysAreReadAndValidated) {
   EXPECT_EQ(good->likelihood.free_clearance, 3.0);
 }
 
+TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndValidated) {
+  auto good = localizer_options_from_yaml(
+      YAML::Load(
+          "odometry_calibration: {enabled: false, prior_drift_deg_per_m: 0.2, gate_deg: 5}\n"
+          "likelihood: {quadrature_sigma: true, building_balance: {enabled: true, building_sigma: 0.5}}\n"),
+      "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_FALSE(good->odometry_calibration.enabled);
+  EXPECT_EQ(good->odometry_calibration.prior_drift_deg_per_m, 0.2);
+  EXPECT_EQ(good->odometry_calibration.gate_deg, 5.0);
+  EXPECT_TRUE(good->likelihood.quadrature_sigma);
+  EXPECT_TRUE(good->likelihood.building_balance.enabled);
+  EXPECT_EQ(good->likelihood.building_balance.building_sigma, 0.5);
+  auto bad = localizer_options_from_yaml(YAML::Load("odometry_calibration: {forget_metres: 0}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("localization.odometry_calibration.forget_metres"), std::string::npos)
+      << bad.error().message;
+  auto typo =
+      localizer_options_from_yaml(YAML::Load("likelihood: {building_balance: {sigma: 1}}\n"), "c.yaml");
+  ASSERT_FALSE(typo.ok());
+  EXPECT_NE(typo.error().message.find("sigma"), std::string::npos) << typo.error().message;
+}
+
 TEST(LocalizerOptionsYaml, InteriorWallKeysAreReadAndValidated) {
   auto bad = localizer_options_from_yaml(YAML::Load("field: {interior_wall_reach: 0}\n"), "c.yaml");
   ASSERT_FALSE(bad.ok());

@@ -1,0 +1,90 @@
+#include "core/likelihood/building_balance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <utility>
+
+namespace lineloc {
+
+Status validate(const BuildingBalanceOptions& o) {
+  if (!(o.building_sigma > 0 && o.building_sigma <= 10)) {
+    return Error{"likelihood.building_balance.building_sigma must be in (0, 10] metres"};
+  }
+  if (!(o.match_distance > 0 && o.match_distance <= 20)) {
+    return Error{"likelihood.building_balance.match_distance must be in (0, 20] metres"};
+  }
+  return ok_status();
+}
+
+Result<BuildingBalance> BuildingBalance::build(const LineMap& map, const BuildingBalanceOptions& options) {
+  if (Status s = validate(options); !s.ok()) return s.error();
+  BuildingBalance b;
+  b.options_ = options;
+  // Same order as LineMap::walls(): the free segments, then each polygon's ring.
+  std::uint32_t owner = 0;
+  for (std::size_t i = 0; i < map.segments.size(); ++i) b.owner_.push_back(owner++);
+  for (const MapPolygon& polygon : map.polygons) {
+    const std::size_t n = polygon.points.size();
+    const std::size_t walls = n < 2 ? 0 : (n == 2 ? 1 : n);
+    for (std::size_t i = 0; i < walls; ++i) b.owner_.push_back(owner);
+    ++owner;
+  }
+  auto index = SegmentIndex::build(map.walls());
+  if (!index.ok()) return index.error();
+  b.index_ = std::move(*index);
+  return b;
+}
+
+int BuildingBalance::apply(ScanSamples& samples, const Pose2& pose,
+                           const std::function<double(const ScanSample&)>& sigma_of) const {
+  if (!options_.enabled || samples.samples.empty()) return 0;
+  constexpr std::uint32_t kNone = UINT32_MAX;
+  std::vector<std::uint32_t> building(samples.samples.size(), kNone);
+  struct Tally {
+    double information = 0;  // sum of weight / sigma^2
+    double weight = 0;
+  };
+  std::unordered_map<std::uint32_t, Tally> tally;
+  std::vector<IndexedSegment> near;
+  for (std::size_t i = 0; i < samples.samples.size(); ++i) {
+    const ScanSample& s = samples.samples[i];
+    const Vec2 p = pose.apply({s.x, s.y});
+    index_.segments_near(p, options_.match_distance, near);
+    double best = options_.match_distance;
+    for (const IndexedSegment& seg : near) {
+      const Vec2 ab = seg.segment.b - seg.segment.a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp((p - seg.segment.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const double d = (seg.segment.a + t * ab - p).norm();
+      if (d <= best) {
+        best = d;
+        building[i] = owner_[seg.id];
+      }
+    }
+    if (building[i] == kNone) continue;
+    const double sigma = sigma_of(s);
+    Tally& t = tally[building[i]];
+    t.information += s.weight / (sigma * sigma);
+    t.weight += s.weight;
+  }
+  if (tally.empty()) return 0;
+  const double b2 = options_.building_sigma * options_.building_sigma;
+  double before = 0, after = 0;
+  std::unordered_map<std::uint32_t, double> scale;
+  for (const auto& [id, t] : tally) {
+    const double c = 1.0 / (1.0 + t.information * b2);
+    scale[id] = c;
+    before += t.weight;
+    after += c * t.weight;
+  }
+  const double renormalize = after > 0 ? before / after : 1.0;
+  for (std::size_t i = 0; i < samples.samples.size(); ++i) {
+    if (building[i] == kNone) continue;
+    samples.samples[i].weight =
+        static_cast<float>(samples.samples[i].weight * scale[building[i]] * renormalize);
+  }
+  return static_cast<int>(tally.size());
+}
+
+}  // namespace lineloc
