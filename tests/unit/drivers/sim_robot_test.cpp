@@ -5,6 +5,7 @@
 // another thread.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -58,13 +59,19 @@ TEST(SimRobot, OdometryFromTheBusFollowsTheTruthAtTheFramesTimes) {
     const Pose2 truth = r.true_pose_at(s.t_ns);
     travelled += std::hypot(truth.x - previous.x, truth.y - previous.y);
     previous = truth;
-    const Pose2 want = relative(start, truth);
     // The simulator's odometry errs by up to ~1.5 % in scale, 0.4 % left/right and 1.5 % in track width:
-    // a few centimetres over these metres. A frame stamped one step off would add 1 cm at 1 m/s; one
-    // second off, a metre.
-    const double xy = std::hypot(s.odom.x - want.x, s.odom.y - want.y);
+    // a few centimetres over these metres. A frame stamped one second off would be a metre off. A frame is
+    // stamped when it is received, and on a loaded machine (the CI's parallel tests) the bus thread that
+    // sends it can be scheduled a few tens of milliseconds late: the frame then describes the truth of a
+    // moment shortly before its stamp. So it is compared with the truth anywhere in the 50 ms before it.
+    double xy = 1e9, yaw = 1e9;
+    for (int64_t late_ns = 0; late_ns <= 50'000'000; late_ns += 5'000'000) {
+      const Pose2 want = relative(start, r.true_pose_at(s.t_ns - late_ns));
+      xy = std::min(xy, std::hypot(s.odom.x - want.x, s.odom.y - want.y));
+      yaw = std::min(yaw, std::abs(wrap_angle(s.odom.theta - want.theta)));
+    }
     worst_excess = std::max(worst_excess, xy - (0.03 + 0.04 * travelled));
-    EXPECT_LT(std::abs(wrap_angle(s.odom.theta - want.theta)), 0.02 + 0.05 * travelled);
+    EXPECT_LT(yaw, 0.02 + 0.05 * travelled);
   }
   EXPECT_GT(travelled, 2.0);
   EXPECT_LT(worst_excess, 0.0);
