@@ -1,6 +1,5 @@
 #include "core/likelihood/building_balance.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <utility>
@@ -53,10 +52,7 @@ int BuildingBalance::apply(ScanSamples& samples, const Pose2& pose,
     index_.segments_near(p, options_.match_distance, near);
     double best = options_.match_distance;
     for (const IndexedSegment& seg : near) {
-      const Vec2 ab = seg.segment.b - seg.segment.a;
-      const double len2 = ab.squaredNorm();
-      const double t = len2 > 0 ? std::clamp((p - seg.segment.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-      const double d = (seg.segment.a + t * ab - p).norm();
+      const double d = std::sqrt(squared_distance(seg.segment, p));
       if (d <= best) {
         best = d;
         building[i] = owner_[seg.id];

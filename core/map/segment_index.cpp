@@ -31,13 +31,6 @@ bool segment_meets_box(const Segment& s, const Box2& box) {
   return !((s0 > 0 && s1 > 0 && s2 > 0 && s3 > 0) || (s0 < 0 && s1 < 0 && s2 < 0 && s3 < 0));
 }
 
-double squared_distance(const Segment& s, const Vec2& p) {
-  const Vec2 e = s.b - s.a;
-  const double len2 = e.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - s.a).dot(e) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * e - p).squaredNorm();
-}
-
 // Distance along the unit ray (o, d) to segment s within [0, max_range], or infinity.
 double ray_distance(const Vec2& o, const Vec2& d, double max_range, const Segment& s) {
   const Vec2 e = s.b - s.a;

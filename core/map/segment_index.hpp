@@ -15,6 +15,7 @@
 // Outputs go into caller-provided vectors, cleared first, so steady-state queries do not allocate.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -56,6 +57,14 @@ inline double side_of_line(const Segment& l, const Vec2& p) {
   return (l.b.x() - l.a.x()) * (p.y() - l.a.y()) - (l.b.y() - l.a.y()) * (p.x() - l.a.x());
 }
 inline int sign_of(double x) { return (x > 0) - (x < 0); }
+
+// Squared distance from p to the nearest point of segment s (a degenerate segment is its point a).
+inline double squared_distance(const Segment& s, const Vec2& p) {
+  const Vec2 e = s.b - s.a;
+  const double len2 = e.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - s.a).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (s.a + t * e - p).squaredNorm();
+}
 
 // True when the interiors of u and w cross at a single point: each has its endpoints strictly on both
 // sides of the other's line. Touching (a T-junction, a shared endpoint) and collinear overlap are not.
