@@ -91,6 +91,27 @@ int run_replay(const ReplayArgs& args) {
                   break;
                 }
               }
+              // How much of the posterior sits at the true place (2 m / 10 deg): zero means the filter
+              // has no particle there and only recovery can bring it back.
+              const ParticleSet& ps = step.localizer->particles();
+              double top = -std::numeric_limits<double>::infinity();
+              for (double lw : ps.log_weights) top = std::max(top, lw);
+              double all = 0, near = 0, best_near = -std::numeric_limits<double>::infinity();
+              int count = 0;
+              for (size_t i = 0; i < ps.poses.size(); ++i) {
+                const double w = std::exp(ps.log_weights[i] - top);
+                all += w;
+                const Pose2& p = ps.poses[i];
+                if ((p.translation() - gt->translation()).norm() < 2.0 &&
+                    std::abs(wrap_angle(p.theta - gt->theta)) < deg2rad(10.0)) {
+                  near += w;
+                  ++count;
+                  best_near = std::max(best_near, ps.log_weights[i] - top);
+                }
+              }
+              std::snprintf(b, sizeof(b), " at truth %d (share %.2g, best %.1f nats behind)", count,
+                            all > 0 ? near / all : 0.0, count > 0 ? -best_near : 0.0);
+              err += b;
             }
           }
           std::fprintf(
