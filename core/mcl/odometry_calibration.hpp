@@ -24,7 +24,7 @@
 namespace lineloc {
 
 struct OdometryCalibrationOptions {
-  bool enabled = true;  // learnt online from trusted estimates; see BENCHMARKS.md, session 20
+  bool enabled = true;                 // learnt online from trusted estimates; see BENCHMARKS.md, session 20
   double prior_drift_deg_per_m = 0.5;  // sigma of the prior on k
   double prior_turn_scale = 0.03;      // sigma of the prior on t (3% track-width error)
   double max_drift_deg_per_m = 1.5;    // the applied k is clamped to +- this
