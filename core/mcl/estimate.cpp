@@ -35,9 +35,6 @@ Hypothesis summarize(const ParticleSet& particles, const std::vector<double>& we
   return h;
 }
 
-namespace {
-
-// Connected components of occupied grid cells (8-neighbourhood), by union-find over cells.
 std::vector<std::vector<int>> cluster_by_cells(const ParticleSet& particles, double cell) {
   std::unordered_map<uint64_t, int> cell_id;
   std::vector<int> particle_cell(particles.size());
@@ -77,8 +74,6 @@ std::vector<std::vector<int>> cluster_by_cells(const ParticleSet& particles, dou
   }
   return clusters;
 }
-
-}  // namespace
 
 Estimate estimate_posterior(const ParticleSet& particles, const EstimateOptions& o) {
   Estimate e;

@@ -38,6 +38,10 @@ struct Estimate {
 Hypothesis summarize(const ParticleSet& particles, const std::vector<double>& weights,
                      const std::vector<int>& members);
 
+// The posterior's modes: connected components of the occupied `cell`-sized grid cells (8-neighbourhood,
+// union-find over cells), each a list of particle indices.
+std::vector<std::vector<int>> cluster_by_cells(const ParticleSet& particles, double cell);
+
 Estimate estimate_posterior(const ParticleSet& particles, const EstimateOptions& options);
 
 }  // namespace lineloc

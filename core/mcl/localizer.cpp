@@ -378,10 +378,12 @@ void Localizer::inject_around(const std::vector<Pose2>& centres, const std::vect
 void Localizer::resample(int count) {
   std::vector<double> w;
   normalized_weights(particles_.log_weights, w);
-  const std::vector<int> idx = low_variance_indices(w, count, rng_);
+  const Resampled drawn = resample_keeping_modes(particles_, w, count, options_.mode_floor, rng_);
   ParticleSet next;
-  next.poses.reserve(idx.size());
-  for (int i : idx) next.push_back(particles_.poses[i]);
+  next.poses.reserve(drawn.indices.size());
+  for (size_t k = 0; k < drawn.indices.size(); ++k) {
+    next.push_back(particles_.poses[drawn.indices[k]], drawn.log_weights[k]);
+  }
   particles_ = std::move(next);
 }
 
@@ -455,11 +457,12 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
     // Resample, then move: the survivors explore their neighbourhood under the tempered likelihood.
     std::vector<double> wn;
     normalized_weights(particles_.log_weights, wn);
-    const std::vector<int> idx = low_variance_indices(wn, n, rng_);
+    const Resampled drawn = resample_keeping_modes(particles_, wn, n, options_.mode_floor, rng_);
     ParticleSet next;
     std::vector<double> ll_next, prior_next;
-    for (int i : idx) {
-      next.push_back(particles_.poses[i]);
+    for (size_t k = 0; k < drawn.indices.size(); ++k) {
+      const int i = drawn.indices[k];
+      next.push_back(particles_.poses[i], drawn.log_weights[k]);
       ll_next.push_back(ll[i]);
       prior_next.push_back(prior[i]);
     }

@@ -11,6 +11,7 @@
 #include "core/likelihood/scan_samples.hpp"
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/global_search.hpp"
+#include "core/mcl/mode_floor.hpp"
 #include "core/mcl/motion_model.hpp"
 #include "core/mcl/odometry_calibration.hpp"
 #include "core/mcl/resampling.hpp"
@@ -121,6 +122,7 @@ struct LocalizerOptions {
   PaperLikelihoodOptions paper;
   MotionNoise motion;
   OdometryCalibrationOptions odometry_calibration;  // systematic heading error learnt online
+  ModeFloorOptions mode_floor;                      // minority modes keep particles through resampling
   KldOptions kld;
   TemperingOptions tempering;
   RecoveryOptions recovery;

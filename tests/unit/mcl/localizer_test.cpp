@@ -187,6 +187,21 @@ TEST(LocalizerOptionsYaml, SeeThroughKeysAreReadAndValidated) {
   EXPECT_EQ(good->likelihood.free_clearance, 3.0);
 }
 
+TEST(LocalizerOptionsYaml, ModeFloorKeysAreReadAndValidated) {
+  auto good = localizer_options_from_yaml(
+      YAML::Load("mode_floor: {floor: 50, min_share: 1.0e-5, max_modes: 12, cell: 2}\n"), "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_EQ(good->mode_floor.floor, 50);
+  EXPECT_EQ(good->mode_floor.min_share, 1e-5);
+  EXPECT_EQ(good->mode_floor.max_modes, 12);
+  EXPECT_EQ(good->mode_floor.cell, 2.0);
+  EXPECT_EQ(LocalizerOptions{}.mode_floor.floor, 0);  // off by default
+  auto bad = localizer_options_from_yaml(YAML::Load("mode_floor: {min_share: 2}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("localization.mode_floor.min_share"), std::string::npos)
+      << bad.error().message;
+}
+
 TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndValidated) {
   auto good = localizer_options_from_yaml(
       YAML::Load(
