@@ -80,12 +80,14 @@ int run_replay(const ReplayArgs& args) {
                             (r.estimate.pose.translation() - gt->translation()).norm(),
                             rad2deg(std::abs(wrap_angle(r.estimate.pose.theta - gt->theta))));
               err = b;
+              const auto at_truth = [&](const Pose2& p) {
+                return (p.translation() - gt->translation()).norm() < 2.0 &&
+                       std::abs(wrap_angle(p.theta - gt->theta)) < deg2rad(10.0);
+              };
               // Where the true place stands among the pending challengers: the first within 2 m / 10 deg.
               const ParticleSet& ch = step.localizer->challengers();
               for (size_t i = 0; i < ch.poses.size(); ++i) {
-                const Pose2& c = ch.poses[i];
-                if ((c.translation() - gt->translation()).norm() < 2.0 &&
-                    std::abs(wrap_angle(c.theta - gt->theta)) < deg2rad(10.0)) {
+                if (at_truth(ch.poses[i])) {
                   std::snprintf(b, sizeof(b), " truth challenger %zu of %zu", i + 1, ch.poses.size());
                   err += b;
                   break;
@@ -94,23 +96,19 @@ int run_replay(const ReplayArgs& args) {
               // How much of the posterior sits at the true place (2 m / 10 deg): zero means the filter
               // has no particle there and only recovery can bring it back.
               const ParticleSet& ps = step.localizer->particles();
-              double top = -std::numeric_limits<double>::infinity();
-              for (double lw : ps.log_weights) top = std::max(top, lw);
-              double all = 0, near = 0, best_near = -std::numeric_limits<double>::infinity();
+              std::vector<double> w;
+              normalized_weights(ps.log_weights, w);
+              double near = 0, best_near = 0;
               int count = 0;
               for (size_t i = 0; i < ps.poses.size(); ++i) {
-                const double w = std::exp(ps.log_weights[i] - top);
-                all += w;
-                const Pose2& p = ps.poses[i];
-                if ((p.translation() - gt->translation()).norm() < 2.0 &&
-                    std::abs(wrap_angle(p.theta - gt->theta)) < deg2rad(10.0)) {
-                  near += w;
-                  ++count;
-                  best_near = std::max(best_near, ps.log_weights[i] - top);
-                }
+                if (!at_truth(ps.poses[i])) continue;
+                near += w[i];
+                best_near = std::max(best_near, w[i]);
+                ++count;
               }
-              std::snprintf(b, sizeof(b), " at truth %d (share %.2g, best %.1f nats behind)", count,
-                            all > 0 ? near / all : 0.0, count > 0 ? -best_near : 0.0);
+              const double best = w.empty() ? 0.0 : *std::max_element(w.begin(), w.end());
+              std::snprintf(b, sizeof(b), " at truth %d (share %.2g, best %.1f nats behind)", count, near,
+                            count > 0 ? std::log(best / best_near) : 0.0);
               err += b;
             }
           }

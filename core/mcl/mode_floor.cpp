@@ -29,16 +29,18 @@ void draw_from(const std::vector<int>& members, const std::vector<double>& weigh
   for (int k : low_variance_indices(w, count, rng)) out.push_back(members[k]);
 }
 
+Resampled plain(const std::vector<double>& weights, int count, std::mt19937_64& rng) {
+  Resampled r;
+  r.indices = low_variance_indices(weights, count, rng);
+  r.log_weights.assign(r.indices.size(), 0.0);
+  return r;
+}
+
 }  // namespace
 
 Resampled resample_keeping_modes(const ParticleSet& particles, const std::vector<double>& weights, int count,
                                  const ModeFloorOptions& o, std::mt19937_64& rng) {
-  Resampled r;
-  if (o.floor <= 0 || particles.size() == 0) {
-    r.indices = low_variance_indices(weights, count, rng);
-    r.log_weights.assign(r.indices.size(), 0.0);
-    return r;
-  }
+  if (o.floor <= 0 || particles.size() == 0) return plain(weights, count, rng);
   struct Mode {
     std::vector<int> members;
     double share = 0;
@@ -63,19 +65,17 @@ Resampled resample_keeping_modes(const ParticleSet& particles, const std::vector
     floored_share += mode.share;
     for (int i : mode.members) rest_weights[i] = 0;
   }
-  if (floored.empty()) {
-    r.indices = low_variance_indices(weights, count, rng);
-    r.log_weights.assign(r.indices.size(), 0.0);
-    return r;
-  }
+  if (floored.empty()) return plain(weights, count, rng);
   // The rest keep their particles in proportion, each worth (1 - floored_share) / rest_count of the
   // weight; a floored mode's `floor` particles are each worth share / floor.
+  Resampled r;
   const double rest_share = 1.0 - floored_share;
   const int rest_count = count - o.floor * static_cast<int>(floored.size());
-  if (rest_count > 0) {
-    std::vector<int> all(particles.size());
-    for (int i = 0; i < particles.size(); ++i) all[i] = i;
-    draw_from(all, rest_weights, rest_count, rng, r.indices);
+  double rest_total = 0;
+  for (double w : rest_weights) rest_total += w;
+  if (rest_count > 0 && rest_total > 0) {
+    for (double& w : rest_weights) w /= rest_total;
+    r.indices = low_variance_indices(rest_weights, rest_count, rng);
     r.log_weights.assign(r.indices.size(), std::log(rest_share / rest_count));
   }
   for (const Mode* mode : floored) {
