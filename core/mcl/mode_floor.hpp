@@ -17,7 +17,7 @@
 namespace lineloc {
 
 struct ModeFloorOptions {
-  int floor = 0;            // particles a minority mode keeps at least; 0 resamples plainly
+  int floor = 50;           // particles a minority mode keeps at least; 0 resamples plainly
   double min_share = 1e-4;  // modes below this share of the weight are left to plain resampling
   int max_modes = 8;        // at most this many modes (the best) are floored
   double cell = 1.0;        // metres: particles in touching cells of this size form one mode

@@ -195,7 +195,7 @@ TEST(LocalizerOptionsYaml, ModeFloorKeysAreReadAndValidated) {
   EXPECT_EQ(good->mode_floor.min_share, 1e-5);
   EXPECT_EQ(good->mode_floor.max_modes, 12);
   EXPECT_EQ(good->mode_floor.cell, 2.0);
-  EXPECT_EQ(LocalizerOptions{}.mode_floor.floor, 0);  // off by default
+  EXPECT_EQ(LocalizerOptions{}.mode_floor.floor, 50);  // on by default since session 21
   auto bad = localizer_options_from_yaml(YAML::Load("mode_floor: {min_share: 2}\n"), "c.yaml");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("localization.mode_floor.min_share"), std::string::npos)

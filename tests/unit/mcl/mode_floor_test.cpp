@@ -58,7 +58,7 @@ std::pair<double, int> minor_part(const ParticleSet& in, const Resampled& r) {
 TEST(ModeFloor, OffIsPlainLowVarianceResampling) {
   const TwoModes t = two_modes(900, 100, 0.01);
   std::mt19937_64 a(3), b(3);
-  const Resampled r = resample_keeping_modes(t.particles, t.weights, 1000, ModeFloorOptions{}, a);
+  const Resampled r = resample_keeping_modes(t.particles, t.weights, 1000, floor_of(0), a);
   EXPECT_EQ(r.indices, low_variance_indices(t.weights, 1000, b));
   for (double lw : r.log_weights) EXPECT_EQ(lw, 0.0);
 }
@@ -66,7 +66,7 @@ TEST(ModeFloor, OffIsPlainLowVarianceResampling) {
 TEST(ModeFloor, AMinorityModeKeepsItsFloorAndItsShare) {
   const TwoModes t = two_modes(900, 100, 0.002);
   std::mt19937_64 rng(5);
-  const Resampled plain = resample_keeping_modes(t.particles, t.weights, 1000, ModeFloorOptions{}, rng);
+  const Resampled plain = resample_keeping_modes(t.particles, t.weights, 1000, floor_of(0), rng);
   EXPECT_LE(minor_part(t.particles, plain).second, 3);  // plain resampling: about two copies
   const Resampled kept = resample_keeping_modes(t.particles, t.weights, 1000, floor_of(50), rng);
   EXPECT_EQ(kept.indices.size(), 1000u);
