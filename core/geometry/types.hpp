@@ -36,6 +36,10 @@ struct Box2 {
   bool contains(const Vec2& p) const {
     return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
   }
+  bool intersects(const Box2& o) const {
+    return !empty() && !o.empty() && min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() &&
+           o.min.y() <= max.y();
+  }
   Box2 inflated(double margin) const {
     Box2 b = *this;
     b.min.array() -= margin;

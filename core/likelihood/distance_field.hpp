@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core/types.hpp>
 #include <vector>
 
 #include "core/common/result.hpp"
@@ -32,6 +33,13 @@ struct DistanceFieldOptions {
 class DistanceField {
  public:
   static Result<DistanceField> build(const LineMap& map, const DistanceFieldOptions& options);
+
+  // Recomputes the cells of `region` (world box, clipped to the field) from `map`, leaving the others as
+  // they are: when a few buildings of the map move, rebuilding the boxes they cover before and after,
+  // each inflated by the saturation distance, gives the field a full build of the moved map would.
+  void rebuild_region(const LineMap& map, const Box2& region);
+  // Metres beyond which every cell reads the same distance (kDistanceMask steps).
+  double saturation_distance() const { return kDistanceMask * options_.distance_step; }
 
   static constexpr uint8_t kDistanceMask = 0x7F;           // quantized distance, saturating at 127 steps
   static constexpr uint8_t kInsideBit = 0x80;              // deep inside a building
@@ -62,6 +70,11 @@ class DistanceField {
   const Box2& map_extent() const { return map_extent_; }
 
  private:
+  // Rasterizes `map` (and `walls`, its walls) over `window` (field cells; it may run past the field's
+  // edges) and writes the cells of `written`, which lies inside it and inside the field.
+  void rasterize(const LineMap& map, const std::vector<Segment>& walls, const cv::Rect& window,
+                 const cv::Rect& written);
+
   DistanceFieldOptions options_;
   Vec2 origin_ = Vec2::Zero();
   double inv_resolution_ = 5.0;

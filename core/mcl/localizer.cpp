@@ -1,5 +1,6 @@
 #include "core/mcl/localizer.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -30,11 +31,41 @@ Result<std::unique_ptr<Localizer>> Localizer::create(const LineMap& map, const L
     if (!balance.ok()) return balance.error();
     loc->balance_ = std::move(*balance);
   }
+  if (options.map_correction.enabled) {
+    auto correction = MapCorrection::build(map, options.map_correction);
+    if (!correction.ok()) return correction.error();
+    loc->map_correction_ = std::move(*correction);
+  }
   loc->reset(std::nullopt);
   return loc;
 }
 
 const DistanceField& Localizer::field() const { return model_->field(); }
+
+void Localizer::learn_map(const ScanSamples& samples, const CorrectionReport& report, bool seeded) {
+  // Only a scan the filter trusts teaches the map: one mode holds the posterior, tightly, and no search,
+  // injection or pending challenger says the track may be wrong. Learning from a lost track would draw
+  // the map after it.
+  const Estimate& e = report.estimate;
+  if (seeded || report.injected > 0 || !challengers_.poses.empty() || drop_pending_) return;
+  if (!e.converged || e.hypotheses.empty() ||
+      e.hypotheses.front().weight < options_.estimate.converged_weight)
+    return;
+  if (report.inject_share >= options_.recovery.min_inject) return;
+  const Eigen::Matrix2d position_cov = e.covariance.topLeftCorner<2, 2>();
+  const double largest =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position_cov).eigenvalues().maxCoeff();
+  const double limit = options_.map_correction.max_position_sigma;
+  if (!(largest <= limit * limit)) return;
+  const FieldLikelihood& model = model_->likelihood();
+  const std::vector<Box2> moved = map_correction_->learn(
+      samples, e.pose, position_cov, [&](const ScanSample& s) { return model.sigma_for_sample(s); });
+  // What a moved building changes reaches the saturation distance from it, and the interior reach beyond
+  // (it may hide or uncover a neighbour's wall).
+  const double reach = model_->field().saturation_distance() + options_.field.interior_wall_reach +
+                       model_->field().resolution();
+  for (const Box2& box : moved) model_->rebuild_field(map_correction_->corrected(), box.inflated(reach));
+}
 
 void Localizer::reset(const std::optional<InitialPose>& initial) {
   pending_init_ = initial;
@@ -600,6 +631,10 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
                          seeded || report.injected > 0);
     report.odometry_drift = calibration_.drift_per_metre();
     report.odometry_turn_scale = calibration_.turn_scale();
+  }
+  if (map_correction_) {
+    learn_map(samples, report, seeded);
+    report.buildings_moved = map_correction_->buildings_moved();
   }
   last_converged_ = report.estimate.converged;
   if (report.estimate.converged) ever_converged_ = true;

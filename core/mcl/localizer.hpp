@@ -17,6 +17,7 @@
 #include "core/map/line_map.hpp"
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/localizer_options.hpp"
+#include "core/mcl/map_correction.hpp"
 #include "core/mcl/odometry_calibration.hpp"
 #include "core/mcl/particle_set.hpp"
 #include "core/mcl/scan_history.hpp"
@@ -42,6 +43,7 @@ struct CorrectionReport {
   double odometry_drift = 0;       // the odometry calibration's heading drift after this scan, rad/m
   double odometry_turn_scale = 0;  // ...and its turn scale error
   double visible_wall = std::nan("");  // metres of map wall the estimate sees (NaN: recovery not considered)
+  int buildings_moved = 0;             // localization.map_correction: buildings moved so far (0 when off)
   Estimate estimate;
 };
 
@@ -63,6 +65,8 @@ class Localizer {
   const ParticleSet& challengers() const { return challengers_; }
   const LocalizerOptions& options() const { return options_; }
   const DistanceField& field() const;
+  // The map the likelihood field currently holds (map_correction's moves applied); null when it is off.
+  const MapCorrection* map_correction() const { return map_correction_ ? &*map_correction_ : nullptr; }
 
  private:
   Localizer(const LocalizerOptions& options, uint64_t seed, const Executor& executor);
@@ -96,7 +100,10 @@ class Localizer {
   std::mt19937_64 rng_;
   const Executor& executor_;
   std::unique_ptr<SensorModelImpl> model_;
-  std::optional<BuildingBalance> balance_;  // likelihood.building_balance, when enabled
+  std::optional<BuildingBalance> balance_;       // likelihood.building_balance, when enabled
+  std::optional<MapCorrection> map_correction_;  // localization.map_correction, when enabled
+  // Teaches map_correction_ from a trusted scan and moves the field's buildings it moved.
+  void learn_map(const ScanSamples& samples, const CorrectionReport& report, bool seeded);
   ParticleSet particles_;
   std::optional<InitialPose> pending_init_;  // region of the next search
   bool needs_init_ = true;

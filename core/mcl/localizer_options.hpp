@@ -11,6 +11,7 @@
 #include "core/likelihood/scan_samples.hpp"
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/global_search.hpp"
+#include "core/mcl/map_correction.hpp"
 #include "core/mcl/mode_floor.hpp"
 #include "core/mcl/motion_model.hpp"
 #include "core/mcl/odometry_calibration.hpp"
@@ -123,6 +124,7 @@ struct LocalizerOptions {
   MotionNoise motion;
   OdometryCalibrationOptions odometry_calibration;  // systematic heading error learnt online
   ModeFloorOptions mode_floor;                      // minority modes keep particles through resampling
+  MapCorrectionOptions map_correction;              // badly drawn buildings' offsets learnt online
   KldOptions kld;
   TemperingOptions tempering;
   RecoveryOptions recovery;

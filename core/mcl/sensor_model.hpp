@@ -35,6 +35,10 @@ class SensorModelImpl {
   void charge_unseen_wall(std::span<const Pose2> poses, std::span<double> out, const Executor& executor);
 
   const DistanceField& field() const { return *field_; }
+  // Recomputes the likelihood field over `region` from `map` (localization.map_correction moved some of
+  // its buildings there). The paper model, the unseen-wall charge and the coverage check keep the map
+  // they were built from: they weigh whole walls, which a metre's offset hardly changes.
+  void rebuild_field(const LineMap& map, const Box2& region) { field_->rebuild_region(map, region); }
   const FieldLikelihood& likelihood() const { return *likelihood_; }
   // The paper model's state (null with the likelihood field): its local grid of the current scan.
   const PaperLikelihood* paper() const { return paper_.get(); }

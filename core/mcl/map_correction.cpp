@@ -1,0 +1,180 @@
+#include "core/mcl/map_correction.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace lineloc {
+
+namespace {
+
+constexpr std::uint32_t kFreeSegment = UINT32_MAX;
+
+// The symmetric 2x2 matrix with the same eigenvectors and its eigenvalues clamped to [low, high].
+Eigen::Matrix2d clamp_eigenvalues(const Eigen::Matrix2d& m, double low, double high) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (m + m.transpose()));
+  const Eigen::Vector2d v = eig.eigenvalues().cwiseMax(low).cwiseMin(high);
+  return eig.eigenvectors() * v.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+Box2 box_of(const MapPolygon& p) {
+  Box2 b;
+  for (const Vec2& v : p.points) b.extend(v);
+  return b;
+}
+
+}  // namespace
+
+Status validate(const MapCorrectionOptions& o) {
+  auto positive = [](double v, double high) { return v > 0 && v <= high; };
+  if (!positive(o.prior_sigma, 20))
+    return Error{"localization.map_correction.prior_sigma must be in (0, 20] metres"};
+  if (!positive(o.scan_sigma, 20))
+    return Error{"localization.map_correction.scan_sigma must be in (0, 20] metres"};
+  if (!positive(o.min_sigma, 20))
+    return Error{"localization.map_correction.min_sigma must be in (0, 20] metres"};
+  if (!positive(o.pose_sigma, 20))
+    return Error{"localization.map_correction.pose_sigma must be in (0, 20] metres"};
+  if (!positive(o.max_position_sigma, 20)) {
+    return Error{"localization.map_correction.max_position_sigma must be in (0, 20] metres"};
+  }
+  if (!positive(o.match_distance, 20)) {
+    return Error{"localization.map_correction.match_distance must be in (0, 20] metres"};
+  }
+  if (!positive(o.max_offset, 20))
+    return Error{"localization.map_correction.max_offset must be in (0, 20] metres"};
+  if (!(o.min_weight >= 0 && std::isfinite(o.min_weight))) {
+    return Error{"localization.map_correction.min_weight must be >= 0"};
+  }
+  if (!(o.apply_step >= 0 && o.apply_step <= 5)) {
+    return Error{"localization.map_correction.apply_step must be in [0, 5] metres"};
+  }
+  return ok_status();
+}
+
+Result<MapCorrection> MapCorrection::build(const LineMap& map, const MapCorrectionOptions& options) {
+  if (Status s = validate(options); !s.ok()) return s.error();
+  MapCorrection c;
+  c.options_ = options;
+  c.original_ = map;
+  c.corrected_ = map;
+  c.state_.resize(map.polygons.size());
+  // Same order as LineMap::walls(): the free segments, then each polygon's ring.
+  c.owner_.assign(map.segments.size(), kFreeSegment);
+  for (std::size_t k = 0; k < map.polygons.size(); ++k) {
+    const std::size_t n = map.polygons[k].points.size();
+    const std::size_t walls = n < 2 ? 0 : (n == 2 ? 1 : n);
+    c.owner_.insert(c.owner_.end(), walls, static_cast<std::uint32_t>(k));
+  }
+  auto index = SegmentIndex::build(map.walls());
+  if (!index.ok()) return index.error();
+  c.index_ = std::move(*index);
+  return c;
+}
+
+Vec2 MapCorrection::learnt(std::size_t polygon) const { return state_[polygon].mean; }
+
+int MapCorrection::buildings_moved() const {
+  int moved = 0;
+  for (const BuildingState& s : state_) moved += s.applied.isZero() ? 0 : 1;
+  return moved;
+}
+
+std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& pose,
+                                       const Eigen::Matrix2d& position_cov,
+                                       const std::function<double(const ScanSample&)>& sigma_of) {
+  if (!options_.enabled || samples.samples.empty()) return {};
+  // Per building in view: the normal equations of its samples, r = n . (t_b - delta), where r is a
+  // sample's offset from its wall as the original map draws it.
+  struct Tally {
+    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    double weight = 0;
+  };
+  std::map<std::uint32_t, Tally> tally;  // ordered: the solve sums in a fixed order
+  std::vector<IndexedSegment> near;
+  for (const ScanSample& s : samples.samples) {
+    const Vec2 p = pose.apply({s.x, s.y});
+    index_.segments_near(p, options_.match_distance + options_.max_offset, near);
+    double best = options_.match_distance;
+    std::uint32_t building = kFreeSegment;
+    Vec2 normal = Vec2::Zero();
+    double residual = 0;
+    for (const IndexedSegment& seg : near) {
+      const std::uint32_t b = owner_[seg.id];
+      if (b == kFreeSegment) continue;
+      const Vec2 shift = state_[b].applied;
+      const Segment moved{seg.segment.a + shift, seg.segment.b + shift};
+      const Vec2 dir = moved.b - moved.a;
+      if (dir.squaredNorm() < 1e-12) continue;
+      const double d = std::sqrt(squared_distance(moved, p));
+      if (d > best) continue;
+      best = d;
+      building = b;
+      normal = Vec2(-dir.y(), dir.x()).normalized();
+      residual = normal.dot(p - seg.segment.a);  // against the original wall's line
+    }
+    if (building == kFreeSegment) continue;
+    const double sigma = sigma_of(s);
+    const double w = s.weight / (sigma * sigma);
+    Tally& t = tally[building];
+    t.a += w * normal * normal.transpose();
+    t.c += w * residual * normal;
+    t.weight += s.weight;
+  }
+  const double cap = 1.0 / (options_.scan_sigma * options_.scan_sigma);
+  const Eigen::Matrix2d prior = Eigen::Matrix2d::Identity() / (options_.prior_sigma * options_.prior_sigma);
+  struct Term {
+    std::uint32_t building;
+    Eigen::Matrix2d a, m_inv, lambda;
+    Eigen::Vector2d c, known;  // known = c + lambda mu
+  };
+  std::vector<Term> terms;
+  for (auto& [b, t] : tally) {
+    if (t.weight < options_.min_weight) continue;
+    const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(t.a).eigenvalues().maxCoeff();
+    if (!(largest > 0)) continue;
+    const double scale = std::min(1.0, cap / largest);
+    Term term{b, scale * t.a, {}, prior + state_[b].information, scale * t.c, {}};
+    term.m_inv = (term.a + term.lambda).inverse();
+    term.known = term.c + term.lambda * state_[b].mean;
+    terms.push_back(std::move(term));
+  }
+  if (terms.empty()) return {};
+  // The pose's translation error delta, with every building's offset eliminated (Schur complement).
+  const double floor = options_.pose_sigma * options_.pose_sigma;
+  const Eigen::Matrix2d pose_information = clamp_eigenvalues(position_cov, floor, 1e6).inverse();
+  Eigen::Matrix2d s = pose_information;
+  Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+  for (const Term& t : terms) {
+    s += t.a - t.a * t.m_inv * t.a;
+    rhs += -t.c + t.a * t.m_inv * t.known;
+  }
+  const Eigen::Matrix2d s_inv = s.inverse();
+  const Eigen::Vector2d delta = s_inv * rhs;
+  std::vector<Box2> moved;
+  const double most = 1.0 / (options_.min_sigma * options_.min_sigma);
+  for (const Term& t : terms) {
+    BuildingState& state = state_[t.building];
+    Eigen::Vector2d offset = t.m_inv * (t.known + t.a * delta);
+    if (offset.norm() > options_.max_offset) offset *= options_.max_offset / offset.norm();
+    // The building's marginal: its own covariance plus what the shared pose error adds to it.
+    const Eigen::Matrix2d k = t.m_inv * t.a;
+    const Eigen::Matrix2d covariance = t.m_inv + k * s_inv * k.transpose();
+    const Eigen::Matrix2d total = clamp_eigenvalues(covariance.inverse(), 0.0, most);
+    state.information = clamp_eigenvalues(total - prior, 0.0, most);
+    state.mean = offset;
+    if ((state.mean - state.applied).norm() < options_.apply_step) continue;
+    MapPolygon& polygon = corrected_.polygons[t.building];
+    Box2 region = box_of(polygon);
+    state.applied = state.mean;
+    const std::vector<Vec2>& from = original_.polygons[t.building].points;
+    for (std::size_t i = 0; i < from.size(); ++i) polygon.points[i] = from[i] + state.applied;
+    region.extend(box_of(polygon));
+    moved.push_back(region);
+  }
+  return moved;
+}
+
+}  // namespace lineloc
