@@ -191,6 +191,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
       {"map_correction",
        {{"enabled", &o.map_correction.enabled},
         {"prior_sigma", &o.map_correction.prior_sigma},
+        {"prior_tail", &o.map_correction.prior_tail},
         {"scan_sigma", &o.map_correction.scan_sigma},
         {"min_sigma", &o.map_correction.min_sigma},
         {"pose_sigma", &o.map_correction.pose_sigma},

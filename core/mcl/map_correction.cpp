@@ -30,6 +30,8 @@ Status validate(const MapCorrectionOptions& o) {
   auto positive = [](double v, double high) { return v > 0 && v <= high; };
   if (!positive(o.prior_sigma, 20))
     return Error{"localization.map_correction.prior_sigma must be in (0, 20] metres"};
+  if (!positive(o.prior_tail, 20))
+    return Error{"localization.map_correction.prior_tail must be in (0, 20] metres"};
   if (!positive(o.scan_sigma, 20))
     return Error{"localization.map_correction.scan_sigma must be in (0, 20] metres"};
   if (!positive(o.min_sigma, 20))
@@ -124,11 +126,12 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
     t.weight += s.weight;
   }
   const double cap = 1.0 / (options_.scan_sigma * options_.scan_sigma);
-  const Eigen::Matrix2d prior = Eigen::Matrix2d::Identity() / (options_.prior_sigma * options_.prior_sigma);
   struct Term {
     std::uint32_t building;
-    Eigen::Matrix2d a, m_inv, lambda;
-    Eigen::Vector2d c, known;  // known = c + lambda mu
+    Eigen::Matrix2d a;  // this scan's normal equations, capped
+    Eigen::Vector2d c;
+    Eigen::Matrix2d prior, m_inv;  // the robust prior used, (a + prior + learnt information)^-1
+    Eigen::Vector2d offset;
   };
   std::vector<Term> terms;
   for (auto& [b, t] : tally) {
@@ -136,35 +139,48 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
     const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(t.a).eigenvalues().maxCoeff();
     if (!(largest > 0)) continue;
     const double scale = std::min(1.0, cap / largest);
-    Term term{b, scale * t.a, {}, prior + state_[b].information, scale * t.c, {}};
-    term.m_inv = (term.a + term.lambda).inverse();
-    term.known = term.c + term.lambda * state_[b].mean;
-    terms.push_back(std::move(term));
+    terms.push_back(
+        {b, scale * t.a, scale * t.c, Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Zero(), state_[b].mean});
   }
   if (terms.empty()) return {};
-  // The pose's translation error delta, with every building's offset eliminated (Schur complement).
+  // The pose's translation error delta, with every building's offset eliminated (Schur complement). The
+  // buildings' prior is robust (Cauchy, by iterative reweighting): most buildings are drawn well, a few
+  // are metres off, and a building whose offset has grown large is no longer held back by the prior that
+  // keeps the others, and the pose, where they are.
   const double floor = options_.pose_sigma * options_.pose_sigma;
   const Eigen::Matrix2d pose_information = clamp_eigenvalues(position_cov, floor, 1e6).inverse();
-  Eigen::Matrix2d s = pose_information;
-  Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
-  for (const Term& t : terms) {
-    s += t.a - t.a * t.m_inv * t.a;
-    rhs += -t.c + t.a * t.m_inv * t.known;
+  const double prior_information = 1.0 / (options_.prior_sigma * options_.prior_sigma);
+  const double tail2 = options_.prior_tail * options_.prior_tail;
+  Eigen::Matrix2d s_inv = Eigen::Matrix2d::Zero();
+  for (int round = 0; round < 5; ++round) {
+    Eigen::Matrix2d s = pose_information;
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (Term& t : terms) {
+      const BuildingState& state = state_[t.building];
+      t.prior = Eigen::Matrix2d::Identity() * prior_information / (1.0 + t.offset.squaredNorm() / tail2);
+      t.m_inv = (t.a + t.prior + state.information).inverse();
+      s += t.a - t.a * t.m_inv * t.a;
+      rhs += -t.c + t.a * t.m_inv * (t.c + state.eta);
+    }
+    s_inv = s.inverse();
+    const Eigen::Vector2d delta = s_inv * rhs;
+    for (Term& t : terms) {
+      t.offset = t.m_inv * (t.c + state_[t.building].eta + t.a * delta);
+      if (t.offset.norm() > options_.max_offset) t.offset *= options_.max_offset / t.offset.norm();
+    }
   }
-  const Eigen::Matrix2d s_inv = s.inverse();
-  const Eigen::Vector2d delta = s_inv * rhs;
   std::vector<Box2> moved;
   const double most = 1.0 / (options_.min_sigma * options_.min_sigma);
   for (const Term& t : terms) {
     BuildingState& state = state_[t.building];
-    Eigen::Vector2d offset = t.m_inv * (t.known + t.a * delta);
-    if (offset.norm() > options_.max_offset) offset *= options_.max_offset / offset.norm();
-    // The building's marginal: its own covariance plus what the shared pose error adds to it.
+    // The building's marginal: its own covariance plus what the shared pose error adds to it. What the
+    // data say is kept in information form without the prior, which is reweighted at every scan.
     const Eigen::Matrix2d k = t.m_inv * t.a;
     const Eigen::Matrix2d covariance = t.m_inv + k * s_inv * k.transpose();
     const Eigen::Matrix2d total = clamp_eigenvalues(covariance.inverse(), 0.0, most);
-    state.information = clamp_eigenvalues(total - prior, 0.0, most);
-    state.mean = offset;
+    state.information = clamp_eigenvalues(total - t.prior, 0.0, most);
+    state.eta = total * t.offset;  // the prior's mean is zero
+    state.mean = t.offset;
     if ((state.mean - state.applied).norm() < options_.apply_step) continue;
     MapPolygon& polygon = corrected_.polygons[t.building];
     Box2 region = box_of(polygon);

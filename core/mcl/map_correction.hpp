@@ -7,10 +7,10 @@
 //
 // At every trusted scan this solves, in least squares, for a translation of the pose and one of each
 // building in view (the samples matched to their nearest wall, each wall constraining its normal only),
-// under a prior on each building's offset (zero, or what it has learnt so far) and on the pose (the
-// estimate's covariance, widened to at least pose_sigma). One building's offset is thus told apart from
-// the pose's error by the other buildings in view; a building seen alone is only trusted as far as the
-// priors allow. The per-building result is kept as a Gaussian (information form) and the building is
+// under a prior on each building's offset (zero with a heavy tail, plus what it has learnt so far) and on
+// the pose (the estimate's covariance, widened to at least pose_sigma). One building's offset is thus told
+// apart from the pose's error by the other buildings in view; a building seen alone is only trusted as far as
+// the priors allow. The per-building result is kept as a Gaussian (information form) and the building is
 // moved in the corrected map once its offset has changed by apply_step; the caller rebuilds the field
 // where it moved. Like SLAM with the map as prior, restricted to one 2D translation per building.
 #pragma once
@@ -29,11 +29,13 @@ namespace lineloc {
 
 struct MapCorrectionOptions {
   bool enabled = false;
-  double prior_sigma = 1.0;         // metres: how far a building may be drawn off, a priori
+  double prior_sigma = 0.3;         // metres: how far a building is drawn off, a priori...
+  double prior_tail = 0.5;          // ...with a Cauchy tail of this scale (a few are metres off)
   double scan_sigma = 0.3;          // metres: the best one scan tells one building's offset (its samples
                                     // share the range and pose errors, so they are not independent)
   double min_sigma = 0.1;           // metres: the learnt offset is never trusted beyond this
-  double pose_sigma = 0.3;          // metres: the pose prior is never narrower than this
+  double pose_sigma = 1.0;          // metres: the pose prior is never narrower than this (the estimate
+                                    // is what the badly drawn buildings bias)
   double max_position_sigma = 0.5;  // metres: scans whose estimate is less sure than this teach nothing
   double match_distance = 2.0;      // metres: a sample this close to a (corrected) wall belongs to it
   double max_offset = 3.0;          // metres: offsets are clamped to this
@@ -62,8 +64,9 @@ class MapCorrection {
 
  private:
   struct BuildingState {
-    Eigen::Matrix2d information = Eigen::Matrix2d::Zero();  // beyond the prior
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d information = Eigen::Matrix2d::Zero();  // what the scans said, without the prior
+    Eigen::Vector2d eta = Eigen::Vector2d::Zero();          // ...and its information vector
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();         // the last solve's offset
     Vec2 applied = Vec2::Zero();
   };
 

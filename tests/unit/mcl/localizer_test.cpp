@@ -202,6 +202,32 @@ TEST(LocalizerOptionsYaml, ModeFloorKeysAreReadAndValidated) {
       << bad.error().message;
 }
 
+TEST(LocalizerOptionsYaml, MapCorrectionKeysAreReadAndValidated) {
+  auto good = localizer_options_from_yaml(
+      YAML::Load("map_correction: {enabled: true, prior_sigma: 0.8, scan_sigma: 0.4, min_sigma: 0.05, "
+                 "pose_sigma: 0.2, max_position_sigma: 0.6, match_distance: 2.5, max_offset: 4, "
+                 "min_weight: 3, apply_step: 0.2}\n"),
+      "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  const MapCorrectionOptions& m = good->map_correction;
+  EXPECT_TRUE(m.enabled);
+  EXPECT_EQ(m.prior_sigma, 0.8);
+  EXPECT_EQ(m.scan_sigma, 0.4);
+  EXPECT_EQ(m.min_sigma, 0.05);
+  EXPECT_EQ(m.pose_sigma, 0.2);
+  EXPECT_EQ(m.max_position_sigma, 0.6);
+  EXPECT_EQ(m.match_distance, 2.5);
+  EXPECT_EQ(m.max_offset, 4.0);
+  EXPECT_EQ(m.min_weight, 3.0);
+  EXPECT_EQ(m.apply_step, 0.2);
+  auto bad = localizer_options_from_yaml(YAML::Load("map_correction: {scan_sigma: -1}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("localization.map_correction.scan_sigma"), std::string::npos)
+      << bad.error().message;
+  auto unknown = localizer_options_from_yaml(YAML::Load("map_correction: {prior: 1}\n"), "c.yaml");
+  EXPECT_FALSE(unknown.ok());
+}
+
 TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndValidated) {
   auto good = localizer_options_from_yaml(
       YAML::Load(
