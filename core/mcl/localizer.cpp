@@ -60,6 +60,10 @@ void Localizer::learn_map(const ScanSamples& samples, const CorrectionReport& re
   const FieldLikelihood& model = model_->likelihood();
   const std::vector<Box2> moved = map_correction_->learn(
       samples, e.pose, position_cov, [&](const ScanSample& s) { return model.sigma_for_sample(s); });
+  rebuild_field(moved);
+}
+
+void Localizer::rebuild_field(const std::vector<Box2>& moved) {
   // What a moved building changes reaches the saturation distance from it, and the interior reach beyond
   // (it may hide or uncover a neighbour's wall).
   const double reach = model_->field().saturation_distance() + options_.field.interior_wall_reach +
@@ -557,6 +561,9 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     }
     bool pending = !challengers_.poses.empty();
     const bool drop = report.inject_share >= rec.min_inject;
+    // The track is in doubt: what it taught the map may be the wrong place's, and would make that place
+    // fit better for the search that is about to judge it.
+    if (drop && map_correction_) rebuild_field(map_correction_->revert());
     // A start without an initial pose audits the whole map (its first search saw one scan only).
     const bool global_audit = audit && global_audits_left_ > 0;
     const bool wanted = drop || pending || audit || drop_pending_;
@@ -633,6 +640,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     report.odometry_turn_scale = calibration_.turn_scale();
   }
   if (map_correction_) {
+    if (seeded || report.injected > 0) map_correction_->mark();  // a new track starts
     learn_map(samples, report, seeded);
     report.buildings_moved = map_correction_->buildings_moved();
   }

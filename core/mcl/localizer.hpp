@@ -104,6 +104,7 @@ class Localizer {
   std::optional<MapCorrection> map_correction_;  // localization.map_correction, when enabled
   // Teaches map_correction_ from a trusted scan and moves the field's buildings it moved.
   void learn_map(const ScanSamples& samples, const CorrectionReport& report, bool seeded);
+  void rebuild_field(const std::vector<Box2>& moved);  // where map_correction_ moved buildings
   ParticleSet particles_;
   std::optional<InitialPose> pending_init_;  // region of the next search
   bool needs_init_ = true;

@@ -18,7 +18,7 @@ Eigen::Matrix2d clamp_eigenvalues(const Eigen::Matrix2d& m, double low, double h
   return eig.eigenvectors() * v.asDiagonal() * eig.eigenvectors().transpose();
 }
 
-Box2 box_of(const MapPolygon& p) {
+Box2 polygon_box(const MapPolygon& p) {
   Box2 b;
   for (const Vec2& v : p.points) b.extend(v);
   return b;
@@ -62,6 +62,7 @@ Result<MapCorrection> MapCorrection::build(const LineMap& map, const MapCorrecti
   c.original_ = map;
   c.corrected_ = map;
   c.state_.resize(map.polygons.size());
+  c.in_journal_.assign(map.polygons.size(), false);
   // Same order as LineMap::walls(): the free segments, then each polygon's ring.
   c.owner_.assign(map.segments.size(), kFreeSegment);
   for (std::size_t k = 0; k < map.polygons.size(); ++k) {
@@ -73,6 +74,31 @@ Result<MapCorrection> MapCorrection::build(const LineMap& map, const MapCorrecti
   if (!index.ok()) return index.error();
   c.index_ = std::move(*index);
   return c;
+}
+
+void MapCorrection::mark() {
+  for (const auto& entry : journal_) in_journal_[entry.first] = false;
+  journal_.clear();
+}
+
+std::vector<Box2> MapCorrection::revert() {
+  std::vector<Box2> moved;
+  for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+    const bool was_moved = state_[it->first].applied != it->second.applied;
+    state_[it->first] = it->second;
+    if (was_moved) moved.push_back(move_to_applied(it->first));
+  }
+  mark();
+  return moved;
+}
+
+Box2 MapCorrection::move_to_applied(std::uint32_t building) {
+  MapPolygon& polygon = corrected_.polygons[building];
+  Box2 region = polygon_box(polygon);
+  const std::vector<Vec2>& from = original_.polygons[building].points;
+  for (std::size_t i = 0; i < from.size(); ++i) polygon.points[i] = from[i] + state_[building].applied;
+  region.extend(polygon_box(polygon));
+  return region;
 }
 
 Vec2 MapCorrection::learnt(std::size_t polygon) const { return state_[polygon].mean; }
@@ -173,6 +199,10 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
   const double most = 1.0 / (options_.min_sigma * options_.min_sigma);
   for (const Term& t : terms) {
     BuildingState& state = state_[t.building];
+    if (!in_journal_[t.building]) {
+      in_journal_[t.building] = true;
+      journal_.emplace_back(t.building, state);
+    }
     // The building's marginal: its own covariance plus what the shared pose error adds to it. What the
     // data say is kept in information form without the prior, which is reweighted at every scan.
     const Eigen::Matrix2d k = t.m_inv * t.a;
@@ -182,13 +212,8 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
     state.eta = total * t.offset;  // the prior's mean is zero
     state.mean = t.offset;
     if ((state.mean - state.applied).norm() < options_.apply_step) continue;
-    MapPolygon& polygon = corrected_.polygons[t.building];
-    Box2 region = box_of(polygon);
     state.applied = state.mean;
-    const std::vector<Vec2>& from = original_.polygons[t.building].points;
-    for (std::size_t i = 0; i < from.size(); ++i) polygon.points[i] = from[i] + state.applied;
-    region.extend(box_of(polygon));
-    moved.push_back(region);
+    moved.push_back(move_to_applied(t.building));
   }
   return moved;
 }

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/common/result.hpp"
@@ -56,6 +57,13 @@ class MapCorrection {
   std::vector<Box2> learn(const ScanSamples& samples, const Pose2& pose, const Eigen::Matrix2d& position_cov,
                           const std::function<double(const ScanSample&)>& sigma_of);
 
+  // Starts a new track: what is learnt from here on can be taken back by revert().
+  void mark();
+  // Takes back everything learnt since the last mark() (the track it was learnt on is in doubt: a track
+  // on the wrong place would otherwise draw the map after that place and make it fit better still).
+  // Returns the world boxes whose buildings moved back.
+  std::vector<Box2> revert();
+
   const LineMap& corrected() const { return corrected_; }
   // The offset polygon i is moved by in corrected(), and what has been learnt (moved or not).
   Vec2 applied(std::size_t polygon) const { return state_[polygon].applied; }
@@ -76,6 +84,10 @@ class MapCorrection {
   SegmentIndex index_;                // the original map's walls
   std::vector<std::uint32_t> owner_;  // per wall: its polygon, or kFreeSegment
   std::vector<BuildingState> state_;  // per polygon
+  // Per polygon touched since mark(): its state before (in the order touched).
+  std::vector<std::pair<std::uint32_t, BuildingState>> journal_;
+  std::vector<bool> in_journal_;
+  Box2 move_to_applied(std::uint32_t building);  // corrected_ follows state_[building].applied
 };
 
 }  // namespace lineloc

@@ -10,7 +10,7 @@ namespace {
 
 // A block of random rectangles and rotated quadrilaterals, two touching buildings (a party wall), one with
 // a courtyard, and a free segment: every kind of thing the field rasterizes.
-LineMap random_map(std::uint64_t seed) {
+LineMap overlapping_blocks(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> pos(0, 120), size(4, 25), angle(0, 3.14159);
   LineMap map;
@@ -45,7 +45,7 @@ Box2 box_of(const MapPolygon& p) {
 }
 
 TEST(DistanceField, RebuildingARegionOfTheSameMapChangesNothing) {
-  const LineMap map = random_map(1);
+  const LineMap map = overlapping_blocks(1);
   auto full = DistanceField::build(map, {});
   ASSERT_TRUE(full.ok());
   DistanceField patched = *full;
@@ -61,7 +61,7 @@ TEST(DistanceField, RebuildingARegionOfTheSameMapChangesNothing) {
 // relies on.
 TEST(DistanceField, RebuildingWhatMovedEqualsAFullBuildOfTheMovedMap) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const LineMap map = random_map(seed);
+    const LineMap map = overlapping_blocks(seed);
     auto field = DistanceField::build(map, {});
     ASSERT_TRUE(field.ok());
     LineMap moved = map;

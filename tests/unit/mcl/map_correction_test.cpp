@@ -86,6 +86,30 @@ TEST(MapCorrection, LearnsTheOffsetOfABadlyDrawnBuildingAndMovesIt) {
   EXPECT_LT((other - street.map.polygons[1].points[0]).norm(), 0.15);
 }
 
+TEST(MapCorrection, RevertTakesBackWhatWasLearntSinceTheMark) {
+  const Street street(Vec2(1.2, -0.8));
+  auto correction = MapCorrection::build(street.map, on());
+  ASSERT_TRUE(correction.ok());
+  const Eigen::Matrix2d cov = Eigen::Matrix2d::Identity() * 0.01;
+  for (int scan = 0; scan < 4; ++scan) {
+    correction->learn(samples_of(street.world, Vec2::Zero()), Pose2(0, 0, 0), cov, sigma_of);
+  }
+  correction->mark();
+  const Vec2 kept = correction->learnt(0);
+  const LineMap before = correction->corrected();
+  // A track on the wrong place (the scans placed 1.5 m and 10 degrees off) teaches the map nonsense...
+  for (int scan = 0; scan < 3; ++scan) {
+    correction->learn(samples_of(street.world, Vec2::Zero()), Pose2(1.5, 0.3, 0.17), cov, sigma_of);
+  }
+  EXPECT_GT((correction->learnt(0) - kept).norm(), 0.1);
+  // ...which revert() takes back, returning where the buildings moved.
+  EXPECT_FALSE(correction->revert().empty());
+  EXPECT_EQ(correction->learnt(0), kept);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_EQ(correction->corrected().polygons[k].points, before.polygons[k].points);
+  EXPECT_TRUE(correction->revert().empty());  // nothing learnt since
+}
+
 TEST(MapCorrection, AWallOnlyTellsItsNormal) {
   // Only the south wall of a long building is in view: its offset along the wall cannot be known.
   LineMap world;
