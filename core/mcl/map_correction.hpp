@@ -29,7 +29,7 @@
 namespace lineloc {
 
 struct MapCorrectionOptions {
-  bool enabled = false;
+  bool enabled = true;              // on by default since session 21 (BENCHMARKS.md)
   double prior_sigma = 0.3;         // metres: how far a building is drawn off, a priori...
   double prior_tail = 0.5;          // ...with a Cauchy tail of this scale (a few are metres off)
   double scan_sigma = 0.3;          // metres: the best one scan tells one building's offset (its samples

@@ -209,6 +209,7 @@ TEST(LocalizerOptionsYaml, MapCorrectionKeysAreReadAndValidated) {
                  "min_weight: 3, apply_step: 0.2}\n"),
       "c.yaml");
   ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_TRUE(LocalizerOptions{}.map_correction.enabled);  // on by default since session 21
   const MapCorrectionOptions& m = good->map_correction;
   EXPECT_TRUE(m.enabled);
   EXPECT_EQ(m.prior_sigma, 0.8);

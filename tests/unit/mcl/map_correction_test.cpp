@@ -135,7 +135,9 @@ TEST(MapCorrection, AWallOnlyTellsItsNormal) {
 
 TEST(MapCorrection, OffOrFarFromAnyWallLearnsNothing) {
   const Street street(Vec2(1.0, 0.0));
-  auto off = MapCorrection::build(street.map, MapCorrectionOptions{});
+  MapCorrectionOptions disabled;
+  disabled.enabled = false;
+  auto off = MapCorrection::build(street.map, disabled);
   ASSERT_TRUE(off.ok());
   const ScanSamples s = samples_of(street.world, Vec2::Zero());
   EXPECT_TRUE(off->learn(s, Pose2(0, 0, 0), Eigen::Matrix2d::Identity() * 0.01, sigma_of).empty());
