@@ -62,10 +62,12 @@ TEST(SimRobot, OdometryFromTheBusFollowsTheTruthAtTheFramesTimes) {
     // The simulator's odometry errs by up to ~1.5 % in scale, 0.4 % left/right and 1.5 % in track width:
     // a few centimetres over these metres. A frame stamped one second off would be a metre off. A frame is
     // stamped when it is received, and on a loaded machine (the CI's parallel tests) the bus thread that
-    // sends it can be scheduled a few tens of milliseconds late: the frame then describes the truth of a
-    // moment shortly before its stamp. So it is compared with the truth anywhere in the 50 ms before it.
+    // sends it can be scheduled late: the frame then describes the truth of a moment shortly before its
+    // stamp. So it is compared with the truth anywhere in the 150 ms before it: a 50 ms window failed three
+    // fresh-clone CI runs that had other work beside them (BENCHMARKS.md, sessions 19-21), and a stamp a
+    // second off still fails by far.
     double xy = 1e9, yaw = 1e9;
-    for (int64_t late_ns = 0; late_ns <= 50'000'000; late_ns += 5'000'000) {
+    for (int64_t late_ns = 0; late_ns <= 150'000'000; late_ns += 5'000'000) {
       const Pose2 want = relative(start, r.true_pose_at(s.t_ns - late_ns));
       xy = std::min(xy, std::hypot(s.odom.x - want.x, s.odom.y - want.y));
       yaw = std::min(yaw, std::abs(wrap_angle(s.odom.theta - want.theta)));
