@@ -20,14 +20,13 @@ Result<BuildingBalance> BuildingBalance::build(const LineMap& map, const Buildin
   if (Status s = validate(options); !s.ok()) return s.error();
   BuildingBalance b;
   b.options_ = options;
-  // Same order as LineMap::walls(): the free segments, then each polygon's ring.
-  std::uint32_t owner = 0;
-  for (std::size_t i = 0; i < map.segments.size(); ++i) b.owner_.push_back(owner++);
-  for (const MapPolygon& polygon : map.polygons) {
-    const std::size_t n = polygon.points.size();
-    const std::size_t walls = n < 2 ? 0 : (n == 2 ? 1 : n);
-    for (std::size_t i = 0; i < walls; ++i) b.owner_.push_back(owner);
-    ++owner;
+  // Each free segment is a building of its own (numbered by its wall index), then the polygons follow.
+  const std::vector<std::uint32_t> polygon_of = map.wall_polygons();
+  const auto free_segments = static_cast<std::uint32_t>(map.segments.size());
+  b.owner_.reserve(polygon_of.size());
+  for (std::size_t w = 0; w < polygon_of.size(); ++w) {
+    b.owner_.push_back(polygon_of[w] == LineMap::kFreeWall ? static_cast<std::uint32_t>(w)
+                                                           : free_segments + polygon_of[w]);
   }
   auto index = SegmentIndex::build(map.walls());
   if (!index.ok()) return index.error();

@@ -18,6 +18,22 @@ std::vector<Segment> LineMap::walls() const {
   return out;
 }
 
+std::vector<std::uint32_t> LineMap::wall_polygons() const {
+  std::vector<std::uint32_t> out(segments.size(), kFreeWall);
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    const std::size_t n = polygons[k].points.size();
+    const std::size_t walls = n < 2 ? 0 : (n == 2 ? 1 : n);  // as walls() closes the ring
+    out.insert(out.end(), walls, static_cast<std::uint32_t>(k));
+  }
+  return out;
+}
+
+Box2 MapPolygon::bounds() const {
+  Box2 box;
+  for (const Vec2& p : points) box.extend(p);
+  return box;
+}
+
 Box2 LineMap::extent() const {
   Box2 box;
   for (const Segment& s : segments) {

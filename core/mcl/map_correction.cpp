@@ -9,19 +9,11 @@ namespace lineloc {
 
 namespace {
 
-constexpr std::uint32_t kFreeSegment = UINT32_MAX;
-
 // The symmetric 2x2 matrix with the same eigenvectors and its eigenvalues clamped to [low, high].
 Eigen::Matrix2d clamp_eigenvalues(const Eigen::Matrix2d& m, double low, double high) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (m + m.transpose()));
   const Eigen::Vector2d v = eig.eigenvalues().cwiseMax(low).cwiseMin(high);
   return eig.eigenvectors() * v.asDiagonal() * eig.eigenvectors().transpose();
-}
-
-Box2 polygon_box(const MapPolygon& p) {
-  Box2 b;
-  for (const Vec2& v : p.points) b.extend(v);
-  return b;
 }
 
 }  // namespace
@@ -63,13 +55,7 @@ Result<MapCorrection> MapCorrection::build(const LineMap& map, const MapCorrecti
   c.corrected_ = map;
   c.state_.resize(map.polygons.size());
   c.in_journal_.assign(map.polygons.size(), false);
-  // Same order as LineMap::walls(): the free segments, then each polygon's ring.
-  c.owner_.assign(map.segments.size(), kFreeSegment);
-  for (std::size_t k = 0; k < map.polygons.size(); ++k) {
-    const std::size_t n = map.polygons[k].points.size();
-    const std::size_t walls = n < 2 ? 0 : (n == 2 ? 1 : n);
-    c.owner_.insert(c.owner_.end(), walls, static_cast<std::uint32_t>(k));
-  }
+  c.owner_ = map.wall_polygons();
   auto index = SegmentIndex::build(map.walls());
   if (!index.ok()) return index.error();
   c.index_ = std::move(*index);
@@ -84,30 +70,25 @@ void MapCorrection::mark() {
 std::vector<Box2> MapCorrection::revert() {
   std::vector<Box2> moved;
   for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
-    const bool was_moved = state_[it->first].applied != it->second.applied;
+    const Vec2 before = state_[it->first].applied;
     state_[it->first] = it->second;
-    if (was_moved) moved.push_back(move_to_applied(it->first));
+    if (before != it->second.applied) moved.push_back(move_to_applied(it->first, before));
   }
   mark();
   return moved;
 }
 
-Box2 MapCorrection::move_to_applied(std::uint32_t building) {
+Box2 MapCorrection::move_to_applied(std::uint32_t building, const Vec2& before) {
+  moved_count_ += (state_[building].applied.isZero() ? 0 : 1) - (before.isZero() ? 0 : 1);
   MapPolygon& polygon = corrected_.polygons[building];
-  Box2 region = polygon_box(polygon);
+  Box2 region = polygon.bounds();
   const std::vector<Vec2>& from = original_.polygons[building].points;
   for (std::size_t i = 0; i < from.size(); ++i) polygon.points[i] = from[i] + state_[building].applied;
-  region.extend(polygon_box(polygon));
+  region.extend(polygon.bounds());
   return region;
 }
 
 Vec2 MapCorrection::learnt(std::size_t polygon) const { return state_[polygon].mean; }
-
-int MapCorrection::buildings_moved() const {
-  int moved = 0;
-  for (const BuildingState& s : state_) moved += s.applied.isZero() ? 0 : 1;
-  return moved;
-}
 
 std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& pose,
                                        const Eigen::Matrix2d& position_cov,
@@ -126,12 +107,12 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
     const Vec2 p = pose.apply({s.x, s.y});
     index_.segments_near(p, options_.match_distance + options_.max_offset, near);
     double best = options_.match_distance;
-    std::uint32_t building = kFreeSegment;
+    std::uint32_t building = LineMap::kFreeWall;
     Vec2 normal = Vec2::Zero();
     double residual = 0;
     for (const IndexedSegment& seg : near) {
       const std::uint32_t b = owner_[seg.id];
-      if (b == kFreeSegment) continue;
+      if (b == LineMap::kFreeWall) continue;
       const Vec2 shift = state_[b].applied;
       const Segment moved{seg.segment.a + shift, seg.segment.b + shift};
       const Vec2 dir = moved.b - moved.a;
@@ -143,7 +124,7 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
       normal = Vec2(-dir.y(), dir.x()).normalized();
       residual = normal.dot(p - seg.segment.a);  // against the original wall's line
     }
-    if (building == kFreeSegment) continue;
+    if (building == LineMap::kFreeWall) continue;
     const double sigma = sigma_of(s);
     const double w = s.weight / (sigma * sigma);
     Tally& t = tally[building];
@@ -212,8 +193,9 @@ std::vector<Box2> MapCorrection::learn(const ScanSamples& samples, const Pose2& 
     state.eta = total * t.offset;  // the prior's mean is zero
     state.mean = t.offset;
     if ((state.mean - state.applied).norm() < options_.apply_step) continue;
+    const Vec2 before = state.applied;
     state.applied = state.mean;
-    moved.push_back(move_to_applied(t.building));
+    moved.push_back(move_to_applied(t.building, before));
   }
   return moved;
 }

@@ -68,7 +68,7 @@ class MapCorrection {
   // The offset polygon i is moved by in corrected(), and what has been learnt (moved or not).
   Vec2 applied(std::size_t polygon) const { return state_[polygon].applied; }
   Vec2 learnt(std::size_t polygon) const;
-  int buildings_moved() const;
+  int buildings_moved() const { return moved_count_; }
 
  private:
   struct BuildingState {
@@ -82,12 +82,14 @@ class MapCorrection {
   LineMap original_;
   LineMap corrected_;
   SegmentIndex index_;                // the original map's walls
-  std::vector<std::uint32_t> owner_;  // per wall: its polygon, or kFreeSegment
+  std::vector<std::uint32_t> owner_;  // per wall: its polygon, or LineMap::kFreeWall
   std::vector<BuildingState> state_;  // per polygon
   // Per polygon touched since mark(): its state before (in the order touched).
   std::vector<std::pair<std::uint32_t, BuildingState>> journal_;
   std::vector<bool> in_journal_;
-  Box2 move_to_applied(std::uint32_t building);  // corrected_ follows state_[building].applied
+  // corrected_ follows state_[building].applied, which was `before`; returns the box it covered then and now.
+  Box2 move_to_applied(std::uint32_t building, const Vec2& before);
+  int moved_count_ = 0;  // polygons whose applied offset is not zero
 };
 
 }  // namespace lineloc

@@ -38,12 +38,6 @@ bool same_cells(const DistanceField& a, const DistanceField& b) {
          std::memcmp(a.cells(), b.cells(), static_cast<size_t>(a.width() * a.height())) == 0;
 }
 
-Box2 box_of(const MapPolygon& p) {
-  Box2 b;
-  for (const Vec2& v : p.points) b.extend(v);
-  return b;
-}
-
 TEST(DistanceField, RebuildingARegionOfTheSameMapChangesNothing) {
   const LineMap map = overlapping_blocks(1);
   auto full = DistanceField::build(map, {});
@@ -51,7 +45,7 @@ TEST(DistanceField, RebuildingARegionOfTheSameMapChangesNothing) {
   DistanceField patched = *full;
   // Regions of every size, cutting polygons anywhere (a clipped fill must not step an edge aside).
   for (const MapPolygon& p : map.polygons)
-    for (double margin : {0.0, 3.0, 8.0, 12.0}) patched.rebuild_region(map, box_of(p).inflated(margin));
+    for (double margin : {0.0, 3.0, 8.0, 12.0}) patched.rebuild_region(map, p.bounds().inflated(margin));
   patched.rebuild_region(map, map.extent().inflated(100));  // clipped to the field
   EXPECT_TRUE(same_cells(*full, patched));
 }
@@ -68,10 +62,10 @@ TEST(DistanceField, RebuildingWhatMovedEqualsAFullBuildOfTheMovedMap) {
     std::mt19937_64 rng(seed * 77);
     std::uniform_real_distribution<double> shift(-2.5, 2.5);
     for (std::size_t k : {std::size_t{2}, std::size_t{11}, map.polygons.size() - 4}) {
-      Box2 region = box_of(moved.polygons[k]);
+      Box2 region = moved.polygons[k].bounds();
       const Vec2 d(shift(rng), shift(rng));
       for (Vec2& v : moved.polygons[k].points) v += d;
-      region.extend(box_of(moved.polygons[k]));
+      region.extend(moved.polygons[k].bounds());
       field->rebuild_region(moved, region.inflated(field->saturation_distance() + 1.0));
     }
     auto expected = DistanceField::build(moved, {});
