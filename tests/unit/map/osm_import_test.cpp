@@ -86,11 +86,7 @@ TEST_F(OsmImportTest, BuildingsWaysAndMultipolygonWithCourtyard) {
   ASSERT_TRUE(way->height);
   EXPECT_DOUBLE_EQ(*way->height, 9.0);
   // Node 1 is the origin; the square is ~10.9 m east and ~11.1 m north.
-  const Box2 box = [&] {
-    Box2 b;
-    for (const Vec2& p : way->points) b.extend(p);
-    return b;
-  }();
+  const Box2 box = way->bounds();
   // Not exactly 0: east of the origin the tangent plane lies ~2 um off the ground's parallel.
   EXPECT_NEAR(box.min.x(), 0.0, 1e-5);
   EXPECT_NEAR(box.min.y(), 0.0, 1e-5);
