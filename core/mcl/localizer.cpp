@@ -82,6 +82,8 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   scans_since_search_ = 0;
   w_slow_ = w_fast_ = 0;
   particles_.clear();
+  anchors_.clear();
+  prior_.reset();
   history_.clear();
   calibration_.drop_interval();
   drop_pending_ = false;
@@ -95,6 +97,7 @@ void Localizer::predict(const Pose2& raw_delta) {
   history_.advance(delta);
   if (needs_init_) return;  // the start region is searched at the first scan; motion before it is moot
   apply_motion(particles_, delta, options_.motion, rng_);
+  prior_.add(delta, options_.motion);
   for (Pose2& c : challengers_.poses) c = c.compose(delta);
 }
 
@@ -178,6 +181,7 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
   }
   report.searched = static_cast<int>(candidates.size());
   particles_.clear();
+  anchors_.clear();
   if (candidates.empty()) return;  // nothing to seed from (empty scan): try again at the next scan
   for (const Pose2& p : spawn_around(candidates, options_.initial_particles, so.position_step,
                                      deg2rad(so.heading_step_deg), rng_)) {
@@ -188,6 +192,7 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
     }
     particles_.push_back(p, lw);
   }
+  anchors_.assign(particles_.poses.size(), std::nullopt);  // the search's prior is not the motion model's
   needs_init_ = false;
 }
 
@@ -393,7 +398,11 @@ void Localizer::inject_around(const std::vector<Pose2>& centres, const std::vect
   normalized_weights(particles_.log_weights, w);
   const std::vector<int> keep = low_variance_indices(w, n - n_inject, rng_);
   ParticleSet next;
-  for (int i : keep) next.push_back(particles_.poses[i]);
+  std::vector<std::optional<Pose2>> anchors;
+  for (int i : keep) {
+    next.push_back(particles_.poses[i]);
+    anchors.push_back(anchors_[i]);
+  }
   // Each centre's particles also carry what its challenger earned over the confirming scans, relative to
   // the best: the confirmation was a small filter over the challengers, and dropping its result would let
   // this one scan pick among them again (a place lucky at this scan over the one that fitted them all).
@@ -405,8 +414,10 @@ void Localizer::inject_around(const std::vector<Pose2>& centres, const std::vect
   for (size_t i = 0; i < spawned.size(); ++i) {  // spawn_around takes the centres in turn
     const double earned = options_.tempering.evidence * (totals[i % centres.size()] - top);
     next.push_back(spawned[i], earned - penalty);
+    anchors.push_back(std::nullopt);
   }
   particles_ = std::move(next);
+  anchors_ = std::move(anchors);
   report.injected = n_inject;
 }
 
@@ -415,11 +426,19 @@ void Localizer::resample(int count) {
   normalized_weights(particles_.log_weights, w);
   const Resampled drawn = resample_keeping_modes(particles_, w, count, options_.mode_floor, rng_);
   ParticleSet next;
+  std::vector<std::optional<Pose2>> anchors;
   next.poses.reserve(drawn.indices.size());
   for (size_t k = 0; k < drawn.indices.size(); ++k) {
     next.push_back(particles_.poses[drawn.indices[k]], drawn.log_weights[k]);
+    anchors.push_back(anchors_[drawn.indices[k]]);
   }
   particles_ = std::move(next);
+  anchors_ = std::move(anchors);
+}
+
+void Localizer::anchor_particles() {
+  anchors_.assign(particles_.poses.begin(), particles_.poses.end());
+  prior_.reset();
 }
 
 void Localizer::move_step(const ScanSamples& samples, std::vector<double>& ll, double beta) {
@@ -442,19 +461,29 @@ void Localizer::move_step(const ScanSamples& samples, std::vector<double>& ll, d
   const double std_theta = std::sqrt(std::max(0.0, -2.0 * std::log(std::max(r, 1e-9))));
   const double sxy = std::clamp(0.5 * std_xy, t.move_min_xy, t.move_max_xy);
   const double st = std::clamp(0.5 * std_theta, deg2rad(t.move_min_theta_deg), deg2rad(t.move_max_theta_deg));
+  // A particle under the motion prior proposes no wider than the prior: wider steps would all be refused.
+  const double sxy_prior = std::min(sxy, prior_.position_sigma());
+  const double st_prior = std::min(st, prior_.heading_sigma());
+  auto anchored = [&](int i) { return t.move_prior && anchors_[i].has_value(); };
   ParticleSet proposal;
   proposal.poses.resize(n);
   std::normal_distribution<double> g(0.0, 1.0);
   for (int i = 0; i < n; ++i) {
     const Pose2& p = particles_.poses[i];
-    proposal.poses[i] = {p.x + sxy * g(rng_), p.y + sxy * g(rng_), wrap_angle(p.theta + st * g(rng_))};
+    const double a = anchored(i) ? sxy_prior : sxy, b = anchored(i) ? st_prior : st;
+    proposal.poses[i] = {p.x + a * g(rng_), p.y + a * g(rng_), wrap_angle(p.theta + b * g(rng_))};
   }
   std::vector<double> ll_new;
   score(samples, proposal, ll_new);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double k = beta * t.evidence;
   for (int i = 0; i < n; ++i) {
-    if (std::log(u(rng_)) < k * (ll_new[i] - ll[i])) {
+    double log_ratio = k * (ll_new[i] - ll[i]);
+    if (anchored(i)) {
+      log_ratio += prior_.log_density(*anchors_[i], proposal.poses[i]) -
+                   prior_.log_density(*anchors_[i], particles_.poses[i]);
+    }
+    if (std::log(u(rng_)) < log_ratio) {
       particles_.poses[i] = proposal.poses[i];
       ll[i] = ll_new[i];
     }
@@ -494,14 +523,17 @@ int Localizer::tempered_update(const ScanSamples& samples, std::vector<double>& 
     normalized_weights(particles_.log_weights, wn);
     const Resampled drawn = resample_keeping_modes(particles_, wn, n, options_.mode_floor, rng_);
     ParticleSet next;
+    std::vector<std::optional<Pose2>> anchors;
     std::vector<double> ll_next, prior_next;
     for (size_t k = 0; k < drawn.indices.size(); ++k) {
       const int i = drawn.indices[k];
       next.push_back(particles_.poses[i], drawn.log_weights[k]);
+      anchors.push_back(anchors_[i]);
       ll_next.push_back(ll[i]);
       prior_next.push_back(prior[i]);
     }
     particles_ = std::move(next);
+    anchors_ = std::move(anchors);
     ll = std::move(ll_next);
     prior = std::move(prior_next);
     move_step(samples, ll, 1.0 - remaining);
@@ -646,6 +678,7 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
   }
   last_converged_ = report.estimate.converged;
   if (report.estimate.converged) ever_converged_ = true;
+  anchor_particles();
   return report;
 }
 

@@ -18,6 +18,7 @@
 #include "core/mcl/estimate.hpp"
 #include "core/mcl/localizer_options.hpp"
 #include "core/mcl/map_correction.hpp"
+#include "core/mcl/motion_prior.hpp"
 #include "core/mcl/odometry_calibration.hpp"
 #include "core/mcl/particle_set.hpp"
 #include "core/mcl/scan_history.hpp"
@@ -106,6 +107,11 @@ class Localizer {
   void learn_map(const ScanSamples& samples, const CorrectionReport& report, bool seeded);
   void rebuild_field(const std::vector<Box2>& moved);  // where map_correction_ moved buildings
   ParticleSet particles_;
+  // Per particle: its pose at the last correction, when it came from there by the motion model (none for
+  // the start's and injected particles); with prior_, what the moves respect (tempering.move_prior).
+  std::vector<std::optional<Pose2>> anchors_;
+  MotionPrior prior_;
+  void anchor_particles();                   // after a correction: every particle's pose is its anchor
   std::optional<InitialPose> pending_init_;  // region of the next search
   bool needs_init_ = true;
   bool ever_converged_ = false;

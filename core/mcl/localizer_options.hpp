@@ -38,6 +38,11 @@ struct TemperingOptions {
   double move_min_xy = 0.05;
   double move_max_theta_deg = 4.0;
   double move_min_theta_deg = 0.3;
+  // Moves respect the motion model (core/mcl/motion_prior.hpp): a particle that came by the odometry from
+  // its pose at the last correction moves under that prior times the tempered likelihood, with proposals
+  // no wider than the prior. Particles without one (the start's search, injected ones) move under the
+  // likelihood alone. false: every particle moves under the likelihood alone (sessions 1-22).
+  bool move_prior = true;
   double resample_ess = 0.5;  // after a scan, resample when ESS < resample_ess * N...
   double shrink_below = 0.5;  // ...or when the KLD bound asks for fewer than shrink_below * N particles
 };

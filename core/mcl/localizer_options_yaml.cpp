@@ -148,6 +148,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"move_min_xy", &o.tempering.move_min_xy},
         {"move_max_theta_deg", &o.tempering.move_max_theta_deg},
         {"move_min_theta_deg", &o.tempering.move_min_theta_deg},
+        {"move_prior", &o.tempering.move_prior},
         {"resample_ess", &o.tempering.resample_ess},
         {"shrink_below", &o.tempering.shrink_below}}},
       {"recovery",

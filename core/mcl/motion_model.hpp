@@ -25,6 +25,12 @@ struct MotionNoise {
 
 Status validate(const MotionNoise& noise);
 
+// The sigmas apply_motion samples one odometry increment's noise with (in the robot's frame at its start).
+struct MotionSigmas {
+  double x = 0, y = 0, theta = 0;  // metres, metres, radians
+};
+MotionSigmas motion_sigmas(const Pose2& delta, const MotionNoise& noise);
+
 // Moves every particle by `delta` (the odometry increment in the robot frame) with sampled noise.
 void apply_motion(ParticleSet& particles, const Pose2& delta, const MotionNoise& noise, std::mt19937_64& rng);
 
