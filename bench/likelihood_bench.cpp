@@ -3,6 +3,7 @@
 //    (target <= 3 ns per sample on one core);
 //  - BM_Correction5000/10: one full correction of 5000 particles (target <= 20 ms on 2 cores) with the
 //    default likelihood.unseen_wall_cost 0.01; /0: the same with that charge off;
+//    BM_Correction5000LikelihoodOnlyMoves/10: the same with tempering.move_prior off;
 //  - BM_GlobalSearch/exhaustive|branch_bound/N: one whole-map search (localization.global_search, N scan
 //    samples: 120 for one scan, 180 for recovery's three stitched scans), every pose scored vs branch and
 //    bound, which returns the same candidates.
@@ -98,11 +99,12 @@ BENCHMARK(BM_PaperLikelihood);
 
 // Argument: likelihood.unseen_wall_cost in thousandths (10 = 0.01, the default; 0 = off), so the charge's
 // cost is measured beside the plain correction in one run.
-void BM_Correction5000(benchmark::State& state) {
+void run_correction_5000(benchmark::State& state, bool move_prior) {
   const Fixture& f = fixture();
   if (!f.ok) return state.SkipWithError("config/maps/campus.yaml not loadable");
   LocalizerOptions o;
   o.likelihood.unseen_wall_cost = 1e-3 * static_cast<double>(state.range(0));
+  o.tempering.move_prior = move_prior;
   // The correction itself: without this, every fifth iteration ran recovery's audit (a 100 m search,
   // seconds), which since session 11 made the mean a measure of the audit, not of the correction.
   o.recovery.audit_every = 0;
@@ -126,7 +128,11 @@ void BM_Correction5000(benchmark::State& state) {
   state.counters["particles"] = (*loc)->particles().size();
   state.counters["threads"] = cv::getNumThreads();
 }
+void BM_Correction5000(benchmark::State& state) { run_correction_5000(state, true); }
 BENCHMARK(BM_Correction5000)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond);
+// The same with moves under the likelihood alone (tempering.move_prior false): what the prior costs.
+void BM_Correction5000LikelihoodOnlyMoves(benchmark::State& state) { run_correction_5000(state, false); }
+BENCHMARK(BM_Correction5000LikelihoodOnlyMoves)->Arg(10)->Unit(benchmark::kMillisecond);
 
 // Arguments: 0 = every pose scored, 1 = branch and bound; the scan samples searched.
 void BM_GlobalSearch(benchmark::State& state) {
