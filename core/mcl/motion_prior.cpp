@@ -18,7 +18,15 @@ MotionPrior::MotionPrior() { reset(); }
 void MotionPrior::reset() {
   delta_ = Pose2{};
   cov_.setZero();
-  information_valid_ = false;
+  update_information();
+}
+
+void MotionPrior::update_information() {
+  Eigen::Matrix3d c = cov_;
+  c(0, 0) += kPriorFloorXy * kPriorFloorXy;
+  c(1, 1) += kPriorFloorXy * kPriorFloorXy;
+  c(2, 2) += kPriorFloorTheta * kPriorFloorTheta;
+  information_ = c.inverse();
 }
 
 void MotionPrior::add(const Pose2& step, const MotionNoise& noise) {
@@ -36,18 +44,10 @@ void MotionPrior::add(const Pose2& step, const MotionNoise& noise) {
   const Eigen::Vector3d q(sig.x * sig.x, sig.y * sig.y, sig.theta * sig.theta);
   cov_ = ja * cov_ * ja.transpose() + jb * q.asDiagonal() * jb.transpose();
   delta_ = delta_.compose(step);
-  information_valid_ = false;
+  update_information();
 }
 
 double MotionPrior::log_density(const Pose2& anchor, const Pose2& pose) const {
-  if (!information_valid_) {
-    Eigen::Matrix3d c = cov_;
-    c(0, 0) += kPriorFloorXy * kPriorFloorXy;
-    c(1, 1) += kPriorFloorXy * kPriorFloorXy;
-    c(2, 2) += kPriorFloorTheta * kPriorFloorTheta;
-    information_ = c.inverse();
-    information_valid_ = true;
-  }
   const Pose2 mean = anchor.compose(delta_);
   const double c = std::cos(anchor.theta), s = std::sin(anchor.theta);
   const double dx = pose.x - mean.x, dy = pose.y - mean.y;

@@ -30,10 +30,11 @@ class MotionPrior {
   double heading_sigma() const;
 
  private:
+  void update_information();  // after every change of cov_
+
   Pose2 delta_;
   Eigen::Matrix3d cov_;
-  mutable Eigen::Matrix3d information_;
-  mutable bool information_valid_ = false;
+  Eigen::Matrix3d information_;  // the inverse of cov_ with a small floor: log_density's hot loop reads it
 };
 
 }  // namespace lineloc
