@@ -68,6 +68,8 @@ Status DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::
     left_matcher_->compute(left, right, raw_left_);
     if (!o.wls) {
       fixed_point_to_disparity(raw_left_, o.min_disparity, measured);
+      if (o.texture_threshold > 0)
+        invalidate_untextured(left, o.block_size, o.texture_threshold, measured, texture_);
       if (filled) fill_holes(measured, o.fill_median, *filled, fill_scratch_);
       return ok_status();
     }
@@ -93,7 +95,34 @@ Status DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::
       }
     }
   });
+  if (o.texture_threshold > 0)
+    invalidate_untextured(left, o.block_size, o.texture_threshold, measured, texture_);
   return ok_status();
+}
+
+void invalidate_untextured(const cv::Mat& left, int block_size, double threshold, cv::Mat& disparity,
+                           cv::Mat& scratch) {
+  cv::Mat grey;
+  if (left.channels() == 3) {
+    cv::cvtColor(left, grey, cv::COLOR_BGR2GRAY);
+  } else {
+    grey = left;
+  }
+  // |d/dx| of the 3x3 Sobel is 8 times the grey-level step per pixel; the box filter's mean over the
+  // matching window is what the match cost can see along the row.
+  cv::Sobel(grey, scratch, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  scratch = cv::abs(scratch);
+  cv::boxFilter(scratch, scratch, CV_32F, cv::Size(block_size, block_size));
+  const float limit = static_cast<float>(threshold);
+  cv::parallel_for_(cv::Range(0, disparity.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      float* d = disparity.ptr<float>(y);
+      const float* t = scratch.ptr<float>(y);
+      for (int x = 0; x < disparity.cols; ++x) {
+        if (t[x] < limit) d[x] = kInvalid;
+      }
+    }
+  });
 }
 
 void fixed_point_to_disparity(const cv::Mat& fixed16, int min_disparity, cv::Mat& disparity) {

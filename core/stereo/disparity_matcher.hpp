@@ -36,7 +36,13 @@ class DisparityMatcher {
   cv::Ptr<cv::ximgproc::DisparityWLSFilter> wls_;
   cv::Mat raw_left_, raw_right_, wls_out_;  // CV_16S, disparity * 16
   cv::Mat fill_scratch_;                    // CV_32F, the scanline fill before its median
+  cv::Mat texture_;                         // CV_32F, the texture check's window means
 };
+
+// DisparityOptions::texture_threshold: sets `disparity` (CV_32F, of left's size) to +inf wherever the mean
+// |horizontal gradient| of left (grey levels per pixel) over a block_size window is below `threshold`.
+void invalidate_untextured(const cv::Mat& left, int block_size, double threshold, cv::Mat& disparity,
+                           cv::Mat& scratch);
 
 // SGBM's fixed-point output (CV_16S, disparity * 16; anything below min_disparity * 16 is invalid) as
 // float pixels with invalid = +inf.

@@ -27,6 +27,15 @@ struct DisparityOptions {
   int speckle_range = 2;      // disparity units (OpenCV multiplies by 16)
   int disp12_max_diff = 1;    // left-right check tolerance from SGBM's one cost volume; < 0 disables
   int pre_filter_cap = 63;
+  // Texture check (as StereoBM's textureThreshold, which SGBM lacks): a pixel whose block_size window of
+  // the left view has a mean horizontal gradient below this (grey levels per pixel, Sobel x / 8) is
+  // invalid. On a blank stretch of facade the match cost is flat along the row, and the semi-global
+  // smoothing carries in whatever disparity the surrounding edges had (a window frame, a tree in front):
+  // points a metre or two in front of the wall that the column fit then makes confident, and that pull
+  // the pose. Measured (BENCHMARKS.md, session 24): rendered campus sessions 1-20 from 14 to 17 of 20
+  // with ATE <= 0.5 m (filter seed 2: 13 to 17), while Aloe's dense bad-2.0 goes from 6.7% to 7.7%
+  // (1.5 would break its 10%). 0 disables.
+  double texture_threshold = 1.0;
 
   // WLS (cv::ximgproc::createDisparityWLSFilter with a right matcher): about twice the matching cost.
   bool wls = false;

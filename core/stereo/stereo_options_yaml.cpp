@@ -77,6 +77,7 @@ Result<StereoOptions> stereo_options_from_yaml(const YAML::Node& node, const std
         {"p2_factor", &d.p2_factor},
         {"uniqueness_ratio", &d.uniqueness_ratio},
         {"speckle_window", &d.speckle_window},
+        {"texture_threshold", &d.texture_threshold},
         {"speckle_range", &d.speckle_range},
         {"disp12_max_diff", &d.disp12_max_diff},
         {"pre_filter_cap", &d.pre_filter_cap},

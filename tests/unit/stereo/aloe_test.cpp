@@ -30,7 +30,8 @@ TEST(Aloe, DenseBad2UnderTenPercentMeasuredMostlyRight) {
   auto sparse = score_disparity(gt, measured, roi, 2.0);
   ASSERT_TRUE(dense.ok() && sparse.ok());
   EXPECT_LE(dense->bad_percent, 10.0);
-  EXPECT_GT(sparse->density, 0.8);
+  // The texture check (on by default) gives up Aloe's blank background, about a tenth of the ROI.
+  EXPECT_GT(sparse->density, 0.7);
   EXPECT_LT(sparse->valid_bad_percent, 5.0);
   // Holes count as bad in the sample's metric: the measured map scores worse than its own valid pixels.
   EXPECT_GT(sparse->bad_percent, sparse->valid_bad_percent);

@@ -101,6 +101,46 @@ TEST(DisparityMatcher, RejectsMismatchedViewsAndBadOptions) {
   o = DisparityOptions{};
   o.fill_median = 7;
   EXPECT_FALSE(DisparityMatcher::create(o).ok());
+  o = DisparityOptions{};
+  o.texture_threshold = -1;
+  bad = DisparityMatcher::create(o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("texture_threshold"), std::string::npos);
+}
+
+// A blank stretch (a plain wall) in a textured scene at 11 px: nothing along its rows tells one shift
+// from another, so SGBM's smoothing fills it with the edges' disparity. The texture check must leave
+// those pixels invalid, and keep the textured ones.
+TEST(DisparityMatcher, TextureCheckInvalidatesBlankStretches) {
+  cv::Mat left, right;
+  shifted_pair(11, left, right);
+  const cv::Rect blank(120, 40, 100, 80);
+  left(blank).setTo(cv::Scalar(90));
+  right(blank - cv::Point(11, 0)).setTo(cv::Scalar(90));
+  DisparityOptions without = small_disparity_options();
+  without.texture_threshold = 0;
+  DisparityOptions with = small_disparity_options();
+  ASSERT_GT(with.texture_threshold, 0) << "the check is on by default";
+  auto plain = DisparityMatcher::create(without);
+  auto checked = DisparityMatcher::create(with);
+  ASSERT_TRUE(plain.ok() && checked.ok());
+  cv::Mat guessed, measured;
+  ASSERT_TRUE(plain->compute(left, right, guessed).ok());
+  ASSERT_TRUE(checked->compute(left, right, measured).ok());
+  // Inside the blank, away from its textured border by more than the block.
+  const cv::Rect inner(blank.x + 6, blank.y + 6, blank.width - 12, blank.height - 12);
+  EXPECT_GT(disparity_density(guessed(inner)), 0.5) << "without the check SGBM reports the blank as matched";
+  EXPECT_EQ(disparity_density(measured(inner)), 0.0);
+  // The textured rest keeps its matches.
+  const cv::Rect textured(40, 8, 70, 144);
+  EXPECT_GT(disparity_density(measured(textured)), 0.95);
+  EXPECT_NEAR(measured.at<float>(80, 80), 11.0f, 0.25f);
+  // The grey and colour paths agree.
+  cv::Mat left3, right3, measured3;
+  cv::cvtColor(left, left3, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(right, right3, cv::COLOR_GRAY2BGR);
+  ASSERT_TRUE(checked->compute(left3, right3, measured3).ok());
+  EXPECT_EQ(disparity_density(measured3(inner)), 0.0);
 }
 
 TEST(DisparityMatcher, WlsVariantMeasuresTheShiftToo) {

@@ -30,7 +30,7 @@ TEST(StereoOptionsYaml, AbsentSectionGivesValidOutdoorDefaults) {
 TEST(StereoOptionsYaml, ReadsEveryGroup) {
   auto o = parse_stereo_options(
       "stereo:\n  scale: 1.0\n  disparity: {mode: hh, num_disparities: 128, block_size: 7, wls: true, "
-      "wls_lambda: 4000}\n  reprojection: {min_range: 3, max_range: 25, stride: 2}\n"
+      "wls_lambda: 4000, texture_threshold: 2.5}\n  reprojection: {min_range: 3, max_range: 25, stride: 2}\n"
       "  column_fit: {enabled: false, min_run_px: 20, correlation_px: 8}\n");
   ASSERT_TRUE(o.ok()) << o.error().message;
   EXPECT_EQ(o->scale, 1.0);
@@ -39,6 +39,7 @@ TEST(StereoOptionsYaml, ReadsEveryGroup) {
   EXPECT_EQ(o->disparity.block_size, 7);
   EXPECT_TRUE(o->disparity.wls);
   EXPECT_EQ(o->disparity.wls_lambda, 4000.0);
+  EXPECT_EQ(o->disparity.texture_threshold, 2.5);
   EXPECT_EQ(o->reprojection.min_range, 3.0);
   EXPECT_EQ(o->reprojection.stride, 2);
   EXPECT_FALSE(o->column_fit.enabled);
@@ -55,6 +56,8 @@ TEST(StereoOptionsYaml, ErrorsNameTheLineAndKeyPath) {
   expect_stereo_error("stereo:\n  disparity: {mode: bm}\n", "unknown mode 'bm'");
   expect_stereo_error("stereo:\n  disparity: {num_disparities: 50}\n", "stereo.disparity.num_disparities");
   expect_stereo_error("stereo:\n  scale: 0.3\n", "stereo.scale");
+  expect_stereo_error("stereo:\n  disparity: {texture_threshold: -0.5}\n",
+                      "stereo.disparity.texture_threshold");
   expect_stereo_error("stereo:\n  reprojection: {min_range: 5, max_range: 4}\n",
                       "stereo.reprojection.max_range");
   expect_stereo_error("stereo:\n  column_fit: {min_run_px: 1}\n", "stereo.column_fit.min_run_px");
