@@ -1,7 +1,6 @@
 #include "core/stereo/disparity_options.hpp"
 
 #include <cmath>
-
 #include <string>
 
 namespace lineloc {
@@ -44,11 +43,11 @@ Status validate(const DisparityOptions& o) {
   }
   if (o.uniqueness_ratio < 0 || o.uniqueness_ratio > 100) return bad("uniqueness_ratio", "must be in 0..100");
   if (o.speckle_window < 0) return bad("speckle_window", "must be >= 0");
+  if (o.speckle_range < 0) return bad("speckle_range", "must be >= 0");
+  if (o.pre_filter_cap < 1 || o.pre_filter_cap > 63) return bad("pre_filter_cap", "must be in 1..63");
   if (!(o.texture_threshold >= 0) || !std::isfinite(o.texture_threshold)) {
     return bad("texture_threshold", "must be a finite number >= 0");
   }
-  if (o.speckle_range < 0) return bad("speckle_range", "must be >= 0");
-  if (o.pre_filter_cap < 1 || o.pre_filter_cap > 63) return bad("pre_filter_cap", "must be in 1..63");
   if (!(o.wls_lambda > 0)) return bad("wls_lambda", "must be > 0");
   if (!(o.wls_sigma > 0)) return bad("wls_sigma", "must be > 0");
   if (!(o.wls_min_confidence >= 0 && o.wls_min_confidence <= 255)) {
