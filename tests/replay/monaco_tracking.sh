@@ -12,5 +12,5 @@ PBF="$ROOT/../shared/data/osm/monaco.osm.pbf"
 [ -f "$PBF" ] || { echo "skip: $PBF is absent (shared data not available)"; exit 77; }
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
-"$LINELOC" map import "$PBF" --out "$TMP/monaco.yaml" --bbox 43.733,7.413,43.745,7.432 >/dev/null 2>&1
+"$LINELOC" map import "$PBF" --out "$TMP/monaco.yaml" --bbox 43.733,7.413,43.745,7.432 >/dev/null
 MAP="$TMP/monaco.yaml" bash "$(dirname "$0")/campus_tracking.sh" "$LINELOC" "$ROOT"
