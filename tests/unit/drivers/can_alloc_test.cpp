@@ -47,11 +47,14 @@ TEST(CanAllocation, SteadyStateReceiveLoopDoesNotAllocate) {
       },
       5.0));
 
-  // Frames, foreign ids, error frames, timeouts of poll(), the queue: all in the measured window.
+  // Frames, foreign ids, error frames, timeouts of poll(), the queue: all in the measured window. The
+  // window ends on what it has seen, or at a deadline: a spin count alone ended it after ~8000 frames on a
+  // machine whose consumer outran the simulated bus.
   const uint64_t frames_before = driver.counters().frames;
+  const int64_t deadline = monotonic_ns() + 10'000'000'000;
   lineloc::testing::AllocationScope scope;
-  for (int i = 0; i < 2000; ++i) {
-    if (i == 0) (*bus)->inject_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_WARNING);
+  (*bus)->inject_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_WARNING);
+  while (monotonic_ns() < deadline) {
     driver.spin_once(10);
     drain();
     if (driver.counters().frames > frames_before + 50'000 && driver.bus_counters().error_frames > 0) break;
