@@ -65,6 +65,13 @@ double FieldLikelihood::sigma_for_sample(const ScanSample& sample) const {
   return combine_sigma(std::max(options_.min_sigma, static_cast<double>(sample.range_sigma)));
 }
 
+double FieldLikelihood::log_likelihood(double gaussian, bool inside) const {
+  const double floor = options_.floor, match = (1.0 - floor) * gaussian;
+  if (!inside) return std::log(floor + match);
+  if (options_.inside_floor_only) return std::log(floor * std::exp(-options_.inside_penalty) + match);
+  return std::log(floor + match) - options_.inside_penalty;
+}
+
 PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sigma_override) const {
   PreparedScan p;
   const size_t n = samples.samples.size();
@@ -83,8 +90,7 @@ PreparedScan FieldLikelihood::prepare(const ScanSamples& samples, double min_sig
       for (int q = 0; q < 256; ++q) {
         const double d = (q & DistanceField::kDistanceMask) * field_.distance_step();
         const double g = std::exp(-0.5 * d * d / (bs * bs));
-        const double inside = (q & DistanceField::kInsideBit) ? options_.inside_penalty : 0.0;
-        p.lut.push_back(static_cast<float>(std::log(options_.floor + (1.0 - options_.floor) * g) - inside));
+        p.lut.push_back(static_cast<float>(log_likelihood(g, (q & DistanceField::kInsideBit) != 0)));
       }
     }
     p.x.push_back(s.x);

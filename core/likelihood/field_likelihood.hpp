@@ -40,6 +40,13 @@ struct FieldLikelihoodOptions {
   // points inside buildings is wrong, whatever walls its other points happen to touch. Bounded, because a
   // badly drawn building can put a true wall a couple of metres inside the drawn one.
   double inside_penalty = 3.0;
+  // How the inside penalty applies. false: every sample deep inside loses inside_penalty nats, near a wall
+  // or not. true: only the uniform floor is penalized (the likelihood is floor * exp(-inside_penalty) +
+  // (1 - floor) * g), so a sample inside a building keeps its Gaussian: behind a far wall, range noise puts
+  // half of a wall's true samples inside the building, and a whole penalty on those pulls the pose towards
+  // the wall (a sideways jump of 0.7 m at 35 m, BENCHMARKS.md session 26). Samples far from any wall (g ~ 0)
+  // cost the same in both forms: the camera does not see through walls, but range noise is not seeing.
+  bool inside_floor_only = false;
   // Negative evidence along the rays: the camera saw free space from the robot to each sample, so a pose
   // that lays a ray through a building is wrong even when the sample itself lands in the street beyond
   // (the inside penalty above sees only where a ray ends). Each free cell the scan's rays cross (robot
@@ -106,6 +113,9 @@ class FieldLikelihood {
   double combine_sigma(double range_sigma) const;
   // The Gaussian's width for one sample: its own range_sigma when known, else sigma_for_range.
   double sigma_for_sample(const ScanSample& sample) const;
+  // One sample's log-likelihood from its Gaussian term g = exp(-d^2 / 2 sigma^2), and whether it lies deep
+  // inside a building (the floor, the inside penalty and its form applied).
+  double log_likelihood(double gaussian, bool inside) const;
 
  private:
   void append_free_cells(const ScanSamples& samples, PreparedScan& scan) const;

@@ -88,6 +88,35 @@ TEST(FieldLikelihood, SamplesDeepInsideABuildingCostThePenalty) {
               plain.score(plain_scan, Pose2{5.0, 0.0, M_PI / 2}), 0.05);
 }
 
+TEST(FieldLikelihood, FloorOnlyInsidePenaltyKeepsTheGaussianOfASampleBehindAFarWall) {
+  // A sample 40 m out whose range noise put it 1.5 m behind the wall it belongs to, inside the building.
+  LineMap map;
+  map.polygons.push_back({{{0, 0}, {20, 0}, {20, 20}, {0, 20}}, 10.0, ""});
+  auto field = DistanceField::build(map, DistanceFieldOptions{});
+  ASSERT_TRUE(field.ok());
+  ScanSamples one;
+  one.samples.push_back({40.0f, 0.0f, 1.0f, 40.0f});
+  one.total_weight = 1;
+  const Pose2 behind{10.0, -38.5, M_PI / 2};  // the sample lands at (10, 1.5)
+  const Pose2 deep{10.0, -30.0, M_PI / 2};    // ...at (10, 10), 10 m from every wall
+  FieldLikelihoodOptions o;
+  FieldLikelihood whole(*field, o);
+  o.inside_floor_only = true;
+  FieldLikelihood floor_only(*field, o);
+  const PreparedScan a = whole.prepare(one), b = floor_only.prepare(one);
+  const double sigma = whole.sigma_for_range(40.0);
+  ASSERT_GT(sigma, 1.5);  // the far sample's sigma is wider than its error
+  const double g = std::exp(-0.5 * 1.5 * 1.5 / (sigma * sigma));
+  // Whole penalty: the Gaussian is charged too. Floor only: the Gaussian is kept, nearly all of it.
+  EXPECT_NEAR(whole.score(a, behind), std::log(o.floor + (1 - o.floor) * g) - o.inside_penalty, 0.1);
+  EXPECT_NEAR(floor_only.score(b, behind),
+              std::log(o.floor * std::exp(-o.inside_penalty) + (1 - o.floor) * g), 0.1);
+  EXPECT_GT(floor_only.score(b, behind), whole.score(a, behind) + 0.8 * o.inside_penalty);
+  // Far from any wall both forms charge the same: the floor less the penalty.
+  EXPECT_NEAR(floor_only.score(b, deep), whole.score(a, deep), 0.05);
+  EXPECT_NEAR(whole.score(a, deep), std::log(o.floor) - o.inside_penalty, 0.05);
+}
+
 TEST(DistanceField, RejectsEmptyAndHugeMaps) {
   EXPECT_FALSE(DistanceField::build(LineMap{}, DistanceFieldOptions{}).ok());
   LineMap huge;
