@@ -47,6 +47,10 @@ struct FieldLikelihoodOptions {
   // the wall (a sideways jump of 0.7 m at 35 m, BENCHMARKS.md session 26). Samples far from any wall (g ~ 0)
   // cost the same in both forms: the camera does not see through walls, but range noise is not seeing.
   bool inside_floor_only = false;
+  // Whether recovery's and the start's searches, and recovery's comparisons of challengers with the track,
+  // use inside_floor_only too. false: they keep the whole penalty, which also tells a far place apart from
+  // the truth by samples it lays inside buildings near a wall the ray could not have reached.
+  bool search_inside_floor_only = false;
   // Negative evidence along the rays: the camera saw free space from the robot to each sample, so a pose
   // that lays a ray through a building is wrong even when the sample itself lands in the street beyond
   // (the inside penalty above sees only where a ray ends). Each free cell the scan's rays cross (robot

@@ -170,7 +170,8 @@ void Localizer::seed_from_search(const ScanSamples& samples, CorrectionReport& r
         std::max(options_.local_search_sigmas * pending_init_->sigma_xy, 2 * so.position_step);
     region = disc_around(Vec2(pending_init_->x, pending_init_->y), radius);
   }
-  std::vector<Candidate> candidates = global_search(model_->likelihood(), samples, region, so, executor_);
+  std::vector<Candidate> candidates =
+      global_search(model_->search_likelihood(), samples, region, so, executor_);
   if (local && pending_init_->theta) {
     // A known heading narrows the candidates to those within 3 sigma of it.
     const double sigma =
@@ -200,7 +201,7 @@ PreparedScan Localizer::stitched_cloud(double min_sigma, int max_samples_per_sca
   std::vector<PreparedScan> parts;
   std::vector<Pose2> frames;
   const MotionNoise& m = options_.motion;
-  const FieldLikelihood& lik = model_->likelihood();
+  const FieldLikelihood& lik = model_->search_likelihood();
   for (const ScanHistory::Entry& e : history_.entries()) {
     // The odometry's error since the scan, as the motion model has it: a random walk in position and in
     // heading, the heading's part growing with the scan's (typical) range.
@@ -218,7 +219,7 @@ PreparedScan Localizer::stitched_cloud(double min_sigma, int max_samples_per_sca
 
 void Localizer::score_cloud(const PreparedScan& cloud, const ParticleSet& set, std::vector<double>& out) {
   out.resize(set.poses.size());
-  model_->likelihood().score_all(cloud, set.poses, out, executor_);
+  model_->search_likelihood().score_all(cloud, set.poses, out, executor_);
   model_->charge_unseen_wall(set.poses, out, executor_);
   charge_inside(set, out);
 }
@@ -234,7 +235,10 @@ void Localizer::recover(const ScanSamples& samples, double share, SearchScope sc
   const RecoveryOptions& rec = options_.recovery;
   // With stitching, every comparison (challengers against the track, nominees against the track) is made
   // on the kept scans at once, the tracked particles included: like with like.
-  const bool stitched = rec.stitch_scans > 1 && history_.size() > 1;
+  // A search likelihood of its own compares on the kept scans too, even one: the tracked fit of this scan
+  // was taken with the other likelihood.
+  const bool stitched = (rec.stitch_scans > 1 && history_.size() > 1) ||
+                        (model_->separate_search_likelihood() && history_.size() > 0);
   PreparedScan cloud;
   double track_best = report.fit_best;
   if (stitched) {
@@ -252,10 +256,11 @@ void Localizer::recover(const ScanSamples& samples, double share, SearchScope sc
     }
   };
   auto search = [&](const SearchRegion& region, const GlobalSearchOptions& so) {
-    if (!stitched) return global_search(model_->likelihood(), samples, region, so, executor_);
+    if (!stitched) return global_search(model_->search_likelihood(), samples, region, so, executor_);
     // Each scan gets half the single-scan budget: the stitched search scores more samples than one scan's
     // search, but not stitch_scans times as many.
-    return global_search(model_->likelihood(), stitched_cloud(so.sigma, (so.max_samples + 1) / 2), region, so,
+    const int per_scan = history_.size() > 1 ? (so.max_samples + 1) / 2 : so.max_samples;
+    return global_search(model_->search_likelihood(), stitched_cloud(so.sigma, per_scan), region, so,
                          executor_);
   };
   std::vector<double> ll;

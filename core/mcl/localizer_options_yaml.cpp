@@ -100,6 +100,7 @@ Result<LocalizerOptions> localizer_options_from_yaml(const YAML::Node& node, con
         {"quadrature_sigma", &o.likelihood.quadrature_sigma},
         {"inside_penalty", &o.likelihood.inside_penalty},
         {"inside_floor_only", &o.likelihood.inside_floor_only},
+        {"search_inside_floor_only", &o.likelihood.search_inside_floor_only},
         {"see_through_penalty", &o.likelihood.see_through_penalty},
         {"free_cell", &o.likelihood.free_cell},
         {"free_clearance", &o.likelihood.free_clearance},

@@ -12,6 +12,11 @@ Result<std::unique_ptr<SensorModelImpl>> SensorModelImpl::create(const LineMap& 
   m->model_ = options.sensor_model;
   m->field_ = std::make_unique<DistanceField>(std::move(field.value()));
   m->likelihood_ = std::make_unique<FieldLikelihood>(*m->field_, options.likelihood);
+  if (options.likelihood.inside_floor_only && !options.likelihood.search_inside_floor_only) {
+    FieldLikelihoodOptions whole = options.likelihood;
+    whole.inside_floor_only = false;
+    m->search_likelihood_ = std::make_unique<FieldLikelihood>(*m->field_, whole);
+  }
   m->walls_ = map.walls();
   m->paper_options_ = options.paper;
   m->field_options_ = options.likelihood;

@@ -40,6 +40,13 @@ class SensorModelImpl {
   // they were built from: they weigh whole walls, which a metre's offset hardly changes.
   void rebuild_field(const LineMap& map, const Box2& region) { field_->rebuild_region(map, region); }
   const FieldLikelihood& likelihood() const { return *likelihood_; }
+  // The likelihood searches and recovery's comparisons use: likelihood() unless that charges the inside
+  // penalty to the floor only and searches are to keep the whole penalty
+  // (likelihood.search_inside_floor_only).
+  const FieldLikelihood& search_likelihood() const {
+    return search_likelihood_ ? *search_likelihood_ : *likelihood_;
+  }
+  bool separate_search_likelihood() const { return search_likelihood_ != nullptr; }
   // The paper model's state (null with the likelihood field): its local grid of the current scan.
   const PaperLikelihood* paper() const { return paper_.get(); }
 
@@ -50,7 +57,8 @@ class SensorModelImpl {
   SensorModel model_ = SensorModel::kLikelihoodField;
   std::unique_ptr<DistanceField> field_;
   std::unique_ptr<FieldLikelihood> likelihood_;
-  std::unique_ptr<PaperLikelihood> paper_;  // only with SensorModel::kPaper
+  std::unique_ptr<FieldLikelihood> search_likelihood_;  // null: searches use likelihood_
+  std::unique_ptr<PaperLikelihood> paper_;              // only with SensorModel::kPaper
   LocalGridOptions grid_options_;
   PaperLikelihoodOptions paper_options_;
   FieldLikelihoodOptions field_options_;

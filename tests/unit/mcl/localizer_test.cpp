@@ -231,9 +231,10 @@ TEST(LocalizerOptionsYaml, MapCorrectionKeysAreReadAndValidated) {
 
 TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndValidated) {
   auto good = localizer_options_from_yaml(
-      YAML::Load("odometry_calibration: {enabled: false, prior_drift_deg_per_m: 0.2, gate_deg: 5}\n"
-                 "likelihood: {quadrature_sigma: true, inside_floor_only: true,\n"
-                 "             building_balance: {enabled: true, building_sigma: 0.5}}\n"),
+      YAML::Load(
+          "odometry_calibration: {enabled: false, prior_drift_deg_per_m: 0.2, gate_deg: 5}\n"
+          "likelihood: {quadrature_sigma: true, inside_floor_only: true, search_inside_floor_only: true,\n"
+          "             building_balance: {enabled: true, building_sigma: 0.5}}\n"),
       "c.yaml");
   ASSERT_TRUE(good.ok()) << good.error().message;
   EXPECT_FALSE(good->odometry_calibration.enabled);
@@ -241,6 +242,7 @@ TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndVa
   EXPECT_EQ(good->odometry_calibration.gate_deg, 5.0);
   EXPECT_TRUE(good->likelihood.quadrature_sigma);
   EXPECT_TRUE(good->likelihood.inside_floor_only);
+  EXPECT_TRUE(good->likelihood.search_inside_floor_only);
   EXPECT_TRUE(good->likelihood.building_balance.enabled);
   EXPECT_EQ(good->likelihood.building_balance.building_sigma, 0.5);
   auto bad = localizer_options_from_yaml(YAML::Load("odometry_calibration: {forget_metres: 0}\n"), "c.yaml");
