@@ -100,6 +100,7 @@ TEST(FieldLikelihood, FloorOnlyInsidePenaltyKeepsTheGaussianOfASampleBehindAFarW
   const Pose2 behind{10.0, -38.5, M_PI / 2};  // the sample lands at (10, 1.5)
   const Pose2 deep{10.0, -30.0, M_PI / 2};    // ...at (10, 10), 10 m from every wall
   FieldLikelihoodOptions o;
+  o.inside_floor_only = false;
   FieldLikelihood whole(*field, o);
   o.inside_floor_only = true;
   FieldLikelihood floor_only(*field, o);

@@ -26,6 +26,7 @@ double score_behind_the_south_wall(const FieldLikelihood& likelihood) {
 
 TEST(SearchLikelihood, SearchesKeepTheWholeInsidePenaltyUnlessAskedNotTo) {
   LocalizerOptions o;
+  o.likelihood.inside_floor_only = false;
   auto plain = SensorModelImpl::create(square_building_20m(), o);
   ASSERT_TRUE(plain.ok());
   EXPECT_FALSE((*plain)->separate_search_likelihood());
