@@ -115,12 +115,13 @@ int run_replay(const ReplayArgs& args) {
           std::fprintf(
               stderr,
               "scan %d: samples %d stages %d searched %d injected %d fit %.3f share %.2f wall %.0f gain %.2f "
-              "cov %.3f/%.3f particles %d drift %.2f deg/m turn %+.1f%% moved %d "
+              "cov %.3f/%.3f particles %d drift %.2f deg/m turn %+.1f%% scale %+.2f%% moved %d "
               "modes %zu %s%s\n",
               step.index, r.samples, r.stages, r.searched, r.injected, r.fit, r.inject_share, r.visible_wall,
               r.challenger_gain, r.coverage_tracked, r.coverage_challenger, r.estimate.particles,
-              rad2deg(r.odometry_drift), 100.0 * r.odometry_turn_scale, r.buildings_moved,
-              r.estimate.hypotheses.size(), r.estimate.converged ? "converged" : "searching", err.c_str());
+              rad2deg(r.odometry_drift), 100.0 * r.odometry_turn_scale, 100.0 * r.odometry_scale,
+              r.buildings_moved, r.estimate.hypotheses.size(),
+              r.estimate.converged ? "converged" : "searching", err.c_str());
         }
         if (!args.scans_dir.empty() && scans_error.empty()) {
           char name[32];

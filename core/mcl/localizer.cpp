@@ -15,6 +15,7 @@ Localizer::Localizer(const LocalizerOptions& options, uint64_t seed, const Execu
       rng_(seed),
       executor_(executor),
       calibration_(options.odometry_calibration),
+      scale_(options.odometry_scale),
       history_(options.recovery.stitch_scans) {}
 
 Localizer::~Localizer() = default;
@@ -86,6 +87,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
   prior_.reset();
   history_.clear();
   calibration_.drop_interval();
+  scale_.drop_interval();
   drop_pending_ = false;
   drop_share_ = 0;
   last_share_ = 0;
@@ -93,7 +95,7 @@ void Localizer::reset(const std::optional<InitialPose>& initial) {
 }
 
 void Localizer::predict(const Pose2& raw_delta) {
-  const Pose2 delta = calibration_.correct(raw_delta);
+  const Pose2 delta = scale_.correct(calibration_.correct(raw_delta));
   history_.advance(delta);
   if (needs_init_) return;  // the start region is searched at the first scan; motion before it is moot
   apply_motion(particles_, delta, options_.motion, rng_);
@@ -673,8 +675,11 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
     const double weight = e.hypotheses.empty() ? 0.0 : e.hypotheses.front().weight;
     calibration_.observe(e.pose, std::sqrt(std::max(0.0, e.covariance(2, 2))), weight,
                          seeded || report.injected > 0);
+    scale_.observe(e.pose, e.covariance.topLeftCorner<2, 2>(), std::sqrt(std::max(0.0, e.covariance(2, 2))),
+                   weight, seeded || report.injected > 0);
     report.odometry_drift = calibration_.drift_per_metre();
     report.odometry_turn_scale = calibration_.turn_scale();
+    report.odometry_scale = scale_.scale();
   }
   if (map_correction_) {
     if (seeded || report.injected > 0) map_correction_->mark();  // a new track starts

@@ -43,6 +43,7 @@ struct CorrectionReport {
   double coverage_challenger = 0;  // the best challenger's
   double odometry_drift = 0;       // the odometry calibration's heading drift after this scan, rad/m
   double odometry_turn_scale = 0;  // ...and its turn scale error
+  double odometry_scale = 0;       // the distance scale calibration's error (true = (1 + s) x odometry)
   double visible_wall = std::nan("");  // metres of map wall the estimate sees (NaN: recovery not considered)
   int buildings_moved = 0;             // localization.map_correction: buildings moved so far (0 when off)
   Estimate estimate;
@@ -124,6 +125,7 @@ class Localizer {
   int challenger_wins_ = 0;               // scans the current challengers have won since their nomination
   int scans_since_search_ = 0;            // corrections since the last search (start or recovery)
   OdometryCalibration calibration_;       // odometry heading error, learnt from the estimates
+  OdometryScaleCalibration scale_;        // odometry distance scale error, likewise
   ScanHistory history_;                   // the last recovery.stitch_scans scans
   // A drop of the fit was seen and the search waits until stitch_scans scans have been taken since.
   bool drop_pending_ = false;

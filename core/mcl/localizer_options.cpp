@@ -14,6 +14,7 @@ Status validate(const LocalizerOptions& o) {
        {prefixed(validate(o.likelihood), "localization."), prefixed(validate(o.samples), "localization."),
         prefixed(validate(o.motion), "localization."),
         prefixed(validate(o.odometry_calibration), "localization."),
+        prefixed(validate(o.odometry_scale), "localization."),
         prefixed(validate(o.mode_floor), "localization."), validate(o.map_correction),
         prefixed(validate(o.local_search), "localization.local_"),
         prefixed(validate(o.global_search), "localization.")}) {

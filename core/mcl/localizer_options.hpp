@@ -15,6 +15,7 @@
 #include "core/mcl/mode_floor.hpp"
 #include "core/mcl/motion_model.hpp"
 #include "core/mcl/odometry_calibration.hpp"
+#include "core/mcl/odometry_scale.hpp"
 #include "core/mcl/resampling.hpp"
 #include "core/scan/local_grid.hpp"
 
@@ -128,6 +129,7 @@ struct LocalizerOptions {
   PaperLikelihoodOptions paper;
   MotionNoise motion;
   OdometryCalibrationOptions odometry_calibration;  // systematic heading error learnt online
+  OdometryScaleOptions odometry_scale;              // systematic distance scale error learnt online
   ModeFloorOptions mode_floor;                      // minority modes keep particles through resampling
   MapCorrectionOptions map_correction;              // badly drawn buildings' offsets learnt online
   KldOptions kld;

@@ -229,6 +229,24 @@ TEST(LocalizerOptionsYaml, MapCorrectionKeysAreReadAndValidated) {
   EXPECT_FALSE(unknown.ok());
 }
 
+TEST(LocalizerOptionsYaml, OdometryScaleKeysAreReadAndValidated) {
+  EXPECT_TRUE(LocalizerOptions{}.odometry_scale.enabled);  // the default since session 29
+  auto good = localizer_options_from_yaml(
+      YAML::Load("odometry_scale: {enabled: false, prior_sigma: 0.01, gate: 2, max_position_sigma: 0.3}\n"),
+      "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_FALSE(good->odometry_scale.enabled);
+  EXPECT_EQ(good->odometry_scale.prior_sigma, 0.01);
+  EXPECT_EQ(good->odometry_scale.gate, 2.0);
+  EXPECT_EQ(good->odometry_scale.max_position_sigma, 0.3);
+  auto bad = localizer_options_from_yaml(YAML::Load("odometry_scale: {max_scale: 0.9}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("localization.odometry_scale.max_scale"), std::string::npos)
+      << bad.error().message;
+  auto typo = localizer_options_from_yaml(YAML::Load("odometry_scale: {scale: 1}\n"), "c.yaml");
+  EXPECT_FALSE(typo.ok());
+}
+
 TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndValidated) {
   auto good = localizer_options_from_yaml(
       YAML::Load(
