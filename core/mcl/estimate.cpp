@@ -100,4 +100,10 @@ Estimate estimate_posterior(const ParticleSet& particles, const EstimateOptions&
   return e;
 }
 
+bool trusted_for_calibration(const Estimate& e, const CalibrationTrustOptions& o) {
+  if (e.hypotheses.empty() || !e.covariance.allFinite()) return false;
+  const double sigma_theta = std::sqrt(std::max(0.0, e.covariance(2, 2)));
+  return sigma_theta <= deg2rad(o.max_sigma_theta_deg) && e.hypotheses.front().weight >= o.min_mode_weight;
+}
+
 }  // namespace lineloc

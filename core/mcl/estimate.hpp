@@ -44,4 +44,14 @@ std::vector<std::vector<int>> cluster_by_cells(const ParticleSet& particles, dou
 
 Estimate estimate_posterior(const ParticleSet& particles, const EstimateOptions& options);
 
+// When an estimate is sure enough that the odometry calibrations (heading and scale) learn from it: its
+// dominant mode holds at least min_mode_weight of the posterior and its heading sigma is at most
+// max_sigma_theta_deg. Stricter than `converged`: a heading a few degrees wrong would teach a drift.
+struct CalibrationTrustOptions {
+  double max_sigma_theta_deg = 3.0;
+  double min_mode_weight = 0.8;
+};
+
+bool trusted_for_calibration(const Estimate& estimate, const CalibrationTrustOptions& options);
+
 }  // namespace lineloc

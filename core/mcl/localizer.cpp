@@ -672,11 +672,10 @@ CorrectionReport Localizer::correct(const OmniScan& scan) {
   report.estimate = estimate();
   {
     const Estimate& e = report.estimate;
-    const double weight = e.hypotheses.empty() ? 0.0 : e.hypotheses.front().weight;
-    calibration_.observe(e.pose, std::sqrt(std::max(0.0, e.covariance(2, 2))), weight,
-                         seeded || report.injected > 0);
-    scale_.observe(e.pose, e.covariance.topLeftCorner<2, 2>(), std::sqrt(std::max(0.0, e.covariance(2, 2))),
-                   weight, seeded || report.injected > 0);
+    const bool trusted = trusted_for_calibration(e, options_.calibration_trust);
+    const bool jumped = seeded || report.injected > 0;
+    calibration_.observe(e.pose, std::sqrt(std::max(0.0, e.covariance(2, 2))), trusted, jumped);
+    scale_.observe(e.pose, e.covariance.topLeftCorner<2, 2>(), trusted, jumped);
     report.odometry_drift = calibration_.drift_per_metre();
     report.odometry_turn_scale = calibration_.turn_scale();
     report.odometry_scale = scale_.scale();

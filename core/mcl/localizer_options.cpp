@@ -20,6 +20,13 @@ Status validate(const LocalizerOptions& o) {
         prefixed(validate(o.global_search), "localization.")}) {
     if (!s.ok()) return s;
   }
+  const CalibrationTrustOptions& ct = o.calibration_trust;
+  if (!(ct.max_sigma_theta_deg > 0 && ct.max_sigma_theta_deg <= 180)) {
+    return Error{"localization.calibration_trust.max_sigma_theta_deg must be in (0, 180] degrees"};
+  }
+  if (!(ct.min_mode_weight >= 0 && ct.min_mode_weight <= 1)) {
+    return Error{"localization.calibration_trust.min_mode_weight must be in [0, 1]"};
+  }
   const TemperingOptions& t = o.tempering;
   if (!(t.evidence > 0)) return Error{"localization.tempering.evidence must be positive"};
   if (!(t.stage_ess > 0 && t.stage_ess < 1))

@@ -130,6 +130,7 @@ struct LocalizerOptions {
   MotionNoise motion;
   OdometryCalibrationOptions odometry_calibration;  // systematic heading error learnt online
   OdometryScaleOptions odometry_scale;              // systematic distance scale error learnt online
+  CalibrationTrustOptions calibration_trust;        // which estimates both calibrations learn from
   ModeFloorOptions mode_floor;                      // minority modes keep particles through resampling
   MapCorrectionOptions map_correction;              // badly drawn buildings' offsets learnt online
   KldOptions kld;

@@ -17,11 +17,6 @@ Status validate(const OdometryCalibrationOptions& o) {
   if (!(o.max_turn_scale >= 0 && o.max_turn_scale <= 0.5)) {
     return Error{"odometry_calibration.max_turn_scale must be in [0, 0.5]"};
   }
-  if (!positive(o.max_sigma_theta_deg))
-    return Error{"odometry_calibration.max_sigma_theta_deg must be positive"};
-  if (!(o.trusted_weight >= 0 && o.trusted_weight <= 1)) {
-    return Error{"odometry_calibration.trusted_weight must be in [0, 1]"};
-  }
   if (!positive(o.residual_noise_deg))
     return Error{"odometry_calibration.residual_noise_deg must be positive"};
   if (!positive(o.gate_deg)) return Error{"odometry_calibration.gate_deg must be positive"};
@@ -49,15 +44,13 @@ void OdometryCalibration::drop_interval() {
   open_path_ = open_turn_ = 0;
 }
 
-void OdometryCalibration::observe(const Pose2& estimate, double sigma_theta, double dominant_weight,
-                                  bool jumped) {
+void OdometryCalibration::observe(const Pose2& estimate, double sigma_theta, bool trusted, bool jumped) {
   if (jumped) {
     drop_interval();
     return;
   }
-  const bool trusted = std::isfinite(sigma_theta) && sigma_theta <= deg2rad(options_.max_sigma_theta_deg) &&
-                       dominant_weight >= options_.trusted_weight;
-  if (!trusted) return;  // the interval stays open until a trusted estimate closes it
+  // The interval stays open until a trusted estimate closes it.
+  if (!trusted || !std::isfinite(sigma_theta)) return;
   const double variance = sigma_theta * sigma_theta;
   if (!anchored_) {
     anchored_ = true;

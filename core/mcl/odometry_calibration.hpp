@@ -29,14 +29,10 @@ struct OdometryCalibrationOptions {
   double prior_turn_scale = 0.03;      // sigma of the prior on t (3% track-width error)
   double max_drift_deg_per_m = 1.5;    // the applied k is clamped to +- this
   double max_turn_scale = 0.1;         // the applied t is clamped to +- this
-  // An estimate anchors or closes an interval only when its heading sigma is below this and its dominant
-  // mode holds at least trusted_weight of the posterior.
-  double max_sigma_theta_deg = 3.0;
-  double trusted_weight = 0.8;
-  double residual_noise_deg = 0.5;  // added in quadrature to the two estimates' heading sigmas
-  double gate_deg = 10.0;           // a residual this far from the fit is a jump (a flip, a kidnap): dropped
-  double min_path_m = 1.0;          // intervals shorter than this (in path and in turn) wait for more motion
-  double forget_metres = 1000.0;    // e-folding path length of the fit's memory
+  double residual_noise_deg = 0.5;     // added in quadrature to the two estimates' heading sigmas
+  double gate_deg = 10.0;         // a residual this far from the fit is a jump (a flip, a kidnap): dropped
+  double min_path_m = 1.0;        // intervals shorter than this (in path and in turn) wait for more motion
+  double forget_metres = 1000.0;  // e-folding path length of the fit's memory
 };
 
 Status validate(const OdometryCalibrationOptions& options);
@@ -48,10 +44,11 @@ class OdometryCalibration {
   // The increment with the current fit's heading error removed. The drift accrues along the step, so the
   // translation turns by half the correction. Also counts the raw increment into the open interval.
   Pose2 correct(const Pose2& raw_delta);
-  // The filter's estimate after a correction. `trusted`: a single dominant mode, no injection or restart at
-  // this scan; `sigma_theta` its heading sigma (radians). An untrusted estimate that jumped (a recovery
-  // injection, a restart) must be passed with `jumped` so the open interval is dropped.
-  void observe(const Pose2& estimate, double sigma_theta, double dominant_weight, bool jumped);
+  // The filter's estimate after a correction, with its heading sigma (radians). Only a `trusted` estimate
+  // (trusted_for_calibration) anchors or closes an interval; an untrusted one leaves the interval open.
+  // An estimate that jumped (a recovery injection, a restart) must be passed with `jumped` so the open
+  // interval is dropped.
+  void observe(const Pose2& estimate, double sigma_theta, bool trusted, bool jumped);
   // Forget the open interval (the robot was moved, the filter restarted); the fit itself is kept: it is
   // a property of the robot, not of where it is.
   void drop_interval();

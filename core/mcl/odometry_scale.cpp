@@ -10,10 +10,6 @@ Status validate(const OdometryScaleOptions& o) {
   if (!positive(o.prior_sigma)) return Error{"odometry_scale.prior_sigma must be positive"};
   if (!(o.max_scale >= 0 && o.max_scale <= 0.5)) return Error{"odometry_scale.max_scale must be in [0, 0.5]"};
   if (!positive(o.max_position_sigma)) return Error{"odometry_scale.max_position_sigma must be positive"};
-  if (!positive(o.max_sigma_theta_deg)) return Error{"odometry_scale.max_sigma_theta_deg must be positive"};
-  if (!(o.trusted_weight >= 0 && o.trusted_weight <= 1)) {
-    return Error{"odometry_scale.trusted_weight must be in [0, 1]"};
-  }
   if (!positive(o.residual_noise)) return Error{"odometry_scale.residual_noise must be positive"};
   if (!positive(o.gate)) return Error{"odometry_scale.gate must be positive"};
   if (!(o.min_path_m >= 0 && std::isfinite(o.min_path_m))) {
@@ -39,14 +35,13 @@ void OdometryScaleCalibration::drop_interval() {
 }
 
 void OdometryScaleCalibration::observe(const Pose2& estimate, const Eigen::Matrix2d& position_cov,
-                                       double sigma_theta, double dominant_weight, bool jumped) {
+                                       bool trusted, bool jumped) {
   if (jumped) {
     drop_interval();
     return;
   }
-  const bool trusted = std::isfinite(sigma_theta) && sigma_theta <= deg2rad(options_.max_sigma_theta_deg) &&
-                       dominant_weight >= options_.trusted_weight && position_cov.allFinite();
-  if (!trusted) return;  // the interval stays open until a trusted estimate closes it
+  // The interval stays open until a trusted estimate closes it.
+  if (!trusted || !position_cov.allFinite()) return;
   auto restart = [&] {
     anchored_ = true;
     anchor_ = estimate;

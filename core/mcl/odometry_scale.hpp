@@ -24,16 +24,15 @@
 namespace lineloc {
 
 struct OdometryScaleOptions {
-  bool enabled = true;               // on by default since session 29 (BENCHMARKS.md)
-  double prior_sigma = 0.02;         // sigma of the prior on s (tyre radius errors are a percent or two)
-  double max_scale = 0.05;           // the applied s is clamped to +- this
-  double max_position_sigma = 0.5;   // metres: an estimate less sure than this along the chord is not used
-  double max_sigma_theta_deg = 3.0;  // ...nor one whose heading sigma exceeds this...
-  double trusted_weight = 0.8;       // ...or whose dominant mode holds less of the posterior
-  double residual_noise = 0.1;       // metres, added in quadrature to the estimates' sigmas
-  double gate = 1.0;                 // metres: a residual this far from the fit is a jump, dropped
-  double min_path_m = 2.0;           // chords shorter than this wait for more motion
-  double forget_metres = 1000.0;     // e-folding path length of the fit's memory
+  bool enabled = true;              // on by default since session 29 (BENCHMARKS.md)
+  double prior_sigma = 0.02;        // sigma of the prior on s (tyre radius errors are a percent or two)
+  double max_scale = 0.05;          // the applied s is clamped to +- this
+  double max_position_sigma = 0.5;  // metres: a trusted estimate less sure than this along the chord
+                                    // anchors the next interval but does not close one
+  double residual_noise = 0.1;      // metres, added in quadrature to the estimates' sigmas
+  double gate = 1.0;                // metres: a residual this far from the fit is a jump, dropped
+  double min_path_m = 2.0;          // chords shorter than this wait for more motion
+  double forget_metres = 1000.0;    // e-folding path length of the fit's memory
 };
 
 Status validate(const OdometryScaleOptions& options);
@@ -45,9 +44,9 @@ class OdometryScaleCalibration {
   // The increment with the current scale removed (translation times 1 + s). Also composes the increment
   // as given into the open interval's chord.
   Pose2 correct(const Pose2& delta);
-  // The filter's estimate after a correction, with its position covariance; see OdometryCalibration.
-  void observe(const Pose2& estimate, const Eigen::Matrix2d& position_cov, double sigma_theta,
-               double dominant_weight, bool jumped);
+  // The filter's estimate after a correction, with its position covariance; `trusted` and `jumped` as
+  // for OdometryCalibration::observe.
+  void observe(const Pose2& estimate, const Eigen::Matrix2d& position_cov, bool trusted, bool jumped);
   // Forget the open interval (the robot was moved, the filter restarted); the fit is kept.
   void drop_interval();
 

@@ -247,6 +247,21 @@ TEST(LocalizerOptionsYaml, OdometryScaleKeysAreReadAndValidated) {
   EXPECT_FALSE(typo.ok());
 }
 
+TEST(LocalizerOptionsYaml, CalibrationTrustIsOneTableForBothCalibrations) {
+  auto good = localizer_options_from_yaml(
+      YAML::Load("calibration_trust: {max_sigma_theta_deg: 2, min_mode_weight: 0.9}\n"), "c.yaml");
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_EQ(good->calibration_trust.max_sigma_theta_deg, 2.0);
+  EXPECT_EQ(good->calibration_trust.min_mode_weight, 0.9);
+  auto bad = localizer_options_from_yaml(YAML::Load("calibration_trust: {min_mode_weight: 1.5}\n"), "c.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("localization.calibration_trust.min_mode_weight"), std::string::npos)
+      << bad.error().message;
+  // The calibrations' own copies of the test are gone: an old key is refused, not silently ignored.
+  EXPECT_FALSE(
+      localizer_options_from_yaml(YAML::Load("odometry_scale: {trusted_weight: 0.8}\n"), "c.yaml").ok());
+}
+
 TEST(LocalizerOptionsYaml, OdometryCalibrationAndBuildingBalanceKeysAreReadAndValidated) {
   auto good = localizer_options_from_yaml(
       YAML::Load(

@@ -69,5 +69,23 @@ TEST(Estimate, DominantModeAndHypotheses) {
   EXPECT_TRUE(estimate_posterior(ps, EstimateOptions{}).converged);
 }
 
+TEST(Estimate, CalibrationTrustNeedsADominantModeAndATightHeading) {
+  Estimate e;
+  e.covariance = Eigen::Matrix3d::Identity() * 0.01;
+  e.covariance(2, 2) = std::pow(deg2rad(1.0), 2);
+  const CalibrationTrustOptions o;              // 3 deg, 0.8
+  EXPECT_FALSE(trusted_for_calibration(e, o));  // no mode at all
+  e.hypotheses.push_back({e.pose, e.covariance, 0.9, 100});
+  EXPECT_TRUE(trusted_for_calibration(e, o));
+  e.hypotheses.front().weight = 0.7;
+  EXPECT_FALSE(trusted_for_calibration(e, o));  // a second mode holds too much
+  e.hypotheses.front().weight = 0.9;
+  e.covariance(2, 2) = std::pow(deg2rad(4.0), 2);
+  EXPECT_FALSE(trusted_for_calibration(e, o));  // the heading is too loose
+  e.covariance(2, 2) = std::pow(deg2rad(1.0), 2);
+  e.covariance(0, 0) = std::nan("");
+  EXPECT_FALSE(trusted_for_calibration(e, o));  // a broken covariance teaches nothing
+}
+
 }  // namespace
 }  // namespace lineloc

@@ -44,7 +44,7 @@ TEST(OdometryCalibration, LearnsDriftAndTurnScaleFromNoisyEstimates) {
   for (const Pose2& step : route(40)) {
     truth = truth.compose(step);
     dead_reckoned = dead_reckoned.compose(cal.correct(biased(step, drift, turn_scale)));
-    cal.observe({truth.x, truth.y, wrap_angle(truth.theta + noise(rng))}, deg2rad(0.5), 1.0, false);
+    cal.observe({truth.x, truth.y, wrap_angle(truth.theta + noise(rng))}, deg2rad(0.5), true, false);
   }
   EXPECT_EQ(cal.pairs(), 39);
   EXPECT_NEAR(rad2deg(cal.drift_per_metre()), 0.4, 0.05);
@@ -70,13 +70,13 @@ TEST(OdometryCalibration, AFlipOrAKidnapIsGatedNotFitted) {
     const Pose2 step{5, 0, 0};
     truth = truth.compose(step);
     cal.correct(step);
-    cal.observe(truth, deg2rad(0.5), 1.0, false);
+    cal.observe(truth, deg2rad(0.5), true, false);
   }
   EXPECT_NEAR(cal.drift_per_metre(), 0.0, 1e-9);
   const int pairs = cal.pairs();
   // The estimate turns round by 180 degrees with no odometry turn: a flip, not a drift.
   cal.correct({5, 0, 0});
-  cal.observe({truth.x + 5, truth.y, wrap_angle(truth.theta + M_PI)}, deg2rad(0.5), 1.0, false);
+  cal.observe({truth.x + 5, truth.y, wrap_angle(truth.theta + M_PI)}, deg2rad(0.5), true, false);
   EXPECT_EQ(cal.pairs(), pairs);
   EXPECT_NEAR(cal.drift_per_metre(), 0.0, 1e-9);
 }
@@ -89,10 +89,10 @@ TEST(OdometryCalibration, UntrustedEstimatesKeepTheIntervalOpenAndJumpsDropIt) {
     const Pose2 step{5, 0, 0};
     truth = truth.compose(step);
     cal.correct(biased(step, drift, 0.0));
-    cal.observe(truth, deg2rad(trusted ? 0.5 : 8.0), 1.0, false);
+    cal.observe(truth, deg2rad(0.5), trusted, false);
   };
   leg(true);   // anchors
-  leg(false);  // too uncertain: the interval stays open
+  leg(false);  // untrusted: the interval stays open
   leg(false);
   EXPECT_EQ(cal.pairs(), 0);
   leg(true);  // closes one 15 m interval
@@ -100,13 +100,13 @@ TEST(OdometryCalibration, UntrustedEstimatesKeepTheIntervalOpenAndJumpsDropIt) {
   EXPECT_GT(cal.drift_per_metre(), 0.0);
   // A recovery injection in between: the interval across it is not a measurement.
   cal.correct(biased({5, 0, 0}, drift, 0.0));
-  cal.observe({truth.x + 40, truth.y, truth.theta + 0.05}, deg2rad(0.5), 1.0, true);
+  cal.observe({truth.x + 40, truth.y, truth.theta + 0.05}, deg2rad(0.5), true, true);
   EXPECT_EQ(cal.pairs(), 1);
-  // A mode that holds too little of the posterior does not anchor either.
+  // An untrusted estimate does not anchor either.
   cal.correct({5, 0, 0});
-  cal.observe(truth, deg2rad(0.5), 0.5, false);
+  cal.observe(truth, deg2rad(0.5), false, false);
   cal.correct({5, 0, 0});
-  cal.observe(truth, deg2rad(0.5), 1.0, false);  // anchors only
+  cal.observe(truth, deg2rad(0.5), true, false);  // anchors only
   EXPECT_EQ(cal.pairs(), 1);
 }
 
@@ -119,7 +119,7 @@ TEST(OdometryCalibration, DisabledPassesTheOdometryThroughAndClampsHold) {
     truth = truth.compose({5, 0, 0});
     const Pose2 out = cal.correct(biased({5, 0, 0}, deg2rad(0.5), 0.0));
     EXPECT_DOUBLE_EQ(out.theta, biased({5, 0, 0}, deg2rad(0.5), 0.0).theta);
-    cal.observe(truth, deg2rad(0.5), 1.0, false);
+    cal.observe(truth, deg2rad(0.5), true, false);
   }
   EXPECT_GT(cal.drift_per_metre(), 0.0);  // it still learns (reported), it just does not apply
 
@@ -130,7 +130,7 @@ TEST(OdometryCalibration, DisabledPassesTheOdometryThroughAndClampsHold) {
   for (int i = 0; i < 10; ++i) {
     t2 = t2.compose({5, 0, 0});
     clamped.correct(biased({5, 0, 0}, deg2rad(0.5), 0.0));
-    clamped.observe(t2, deg2rad(0.5), 1.0, false);
+    clamped.observe(t2, deg2rad(0.5), true, false);
   }
   EXPECT_NEAR(rad2deg(clamped.drift_per_metre()), 0.1, 1e-9);
 }
@@ -142,7 +142,7 @@ TEST(OdometryCalibration, BadOptionsAreRefusedByName) {
   ASSERT_FALSE(validate(o).ok());
   EXPECT_NE(validate(o).error().message.find("forget_metres"), std::string::npos);
   o = {};
-  o.trusted_weight = 1.5;
+  o.max_turn_scale = -0.1;
   EXPECT_FALSE(validate(o).ok());
   o = {};
   o.prior_drift_deg_per_m = std::nan("");

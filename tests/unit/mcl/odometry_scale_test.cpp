@@ -41,8 +41,7 @@ TEST(OdometryScale, LearnsTheScaleFromNoisyEstimates) {
   for (const Pose2& step : scale_route(60)) {
     truth = truth.compose(step);
     cal.correct(odometry_scaled(step, scale));
-    cal.observe({truth.x + noise(rng), truth.y + noise(rng), truth.theta}, kEstimateCov / 4, deg2rad(0.5),
-                1.0, false);
+    cal.observe({truth.x + noise(rng), truth.y + noise(rng), truth.theta}, kEstimateCov / 4, true, false);
   }
   EXPECT_EQ(cal.pairs(), 59);
   EXPECT_NEAR(cal.scale(), scale, 0.005);
@@ -67,14 +66,14 @@ TEST(OdometryScale, EstimatesThatFollowTheCorrectedOdometryRestateTheFit) {
   for (int i = 0; i < 30; ++i) {
     truth = truth.compose({5, 0, 0});
     cal.correct(odometry_scaled({5, 0, 0}, 0.02));
-    cal.observe(truth, kEstimateCov, deg2rad(0.5), 1.0, false);
+    cal.observe(truth, kEstimateCov, true, false);
   }
   const double learnt = cal.scale();
   ASSERT_GT(learnt, 0.01);
   Pose2 estimate = truth;
   for (int i = 0; i < 30; ++i) {
     estimate = estimate.compose(cal.correct(odometry_scaled({5, 0, 0}, 0.02)));
-    cal.observe(estimate, kEstimateCov, deg2rad(0.5), 1.0, false);
+    cal.observe(estimate, kEstimateCov, true, false);
   }
   EXPECT_NEAR(cal.scale(), learnt, 0.002);
 }
@@ -82,20 +81,20 @@ TEST(OdometryScale, EstimatesThatFollowTheCorrectedOdometryRestateTheFit) {
 TEST(OdometryScale, JumpsUncertainEstimatesAndFlipsAreNotFitted) {
   OdometryScaleCalibration cal(scale_on());
   Pose2 truth;
-  auto leg = [&](const Pose2& shown, const Eigen::Matrix2d& cov, double weight, bool jumped) {
+  auto leg = [&](const Pose2& shown, const Eigen::Matrix2d& cov, bool trusted, bool jumped) {
     truth = truth.compose({5, 0, 0});
     cal.correct({5, 0, 0});
-    cal.observe(shown, cov, deg2rad(0.5), weight, jumped);
+    cal.observe(shown, cov, trusted, jumped);
   };
-  leg(truth, kEstimateCov, 1.0, false);  // anchors
-  leg(truth, kEstimateCov, 1.0, false);
+  leg(truth, kEstimateCov, true, false);  // anchors
+  leg(truth, kEstimateCov, true, false);
   EXPECT_EQ(cal.pairs(), 1);
-  leg(truth, Eigen::Matrix2d::Identity() * 4.0, 1.0, false);  // 2 m sigma: not used, re-anchors
+  leg(truth, Eigen::Matrix2d::Identity() * 4.0, true, false);  // 2 m sigma: not used, re-anchors
   EXPECT_EQ(cal.pairs(), 1);
-  leg(truth, kEstimateCov, 0.5, false);  // a weak mode: the interval stays open
+  leg(truth, kEstimateCov, false, false);  // untrusted: the interval stays open
   EXPECT_EQ(cal.pairs(), 1);
-  leg({truth.x + 40, truth.y, truth.theta}, kEstimateCov, 1.0, true);  // an injection: dropped
-  leg({truth.x + 3, truth.y, truth.theta}, kEstimateCov, 1.0, false);  // a 3 m jump along the chord: gated
+  leg({truth.x + 40, truth.y, truth.theta}, kEstimateCov, true, true);  // an injection: dropped
+  leg({truth.x + 3, truth.y, truth.theta}, kEstimateCov, true, false);  // a 3 m jump along the chord: gated
   EXPECT_EQ(cal.pairs(), 1);
   EXPECT_NEAR(cal.scale(), 0.0, 1e-12);
 }
@@ -109,7 +108,7 @@ TEST(OdometryScale, DisabledPassesTheOdometryThroughAndTheClampHolds) {
     truth = truth.compose({5, 0, 0});
     const Pose2 out = off.correct(odometry_scaled({5, 0, 0}, 0.03));
     EXPECT_DOUBLE_EQ(out.x, odometry_scaled({5, 0, 0}, 0.03).x);
-    off.observe(truth, kEstimateCov, deg2rad(0.5), 1.0, false);
+    off.observe(truth, kEstimateCov, true, false);
   }
   EXPECT_GT(off.scale(), 0.0);  // it still learns (reported), it just does not apply
 
@@ -120,7 +119,7 @@ TEST(OdometryScale, DisabledPassesTheOdometryThroughAndTheClampHolds) {
   for (int i = 0; i < 20; ++i) {
     t2 = t2.compose({5, 0, 0});
     clamped.correct(odometry_scaled({5, 0, 0}, 0.03));
-    clamped.observe(t2, kEstimateCov, deg2rad(0.5), 1.0, false);
+    clamped.observe(t2, kEstimateCov, true, false);
   }
   EXPECT_NEAR(clamped.scale(), 0.01, 1e-12);
 }
