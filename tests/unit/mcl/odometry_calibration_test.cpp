@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "tests/unit/mcl/test_route.hpp"
+
 namespace lineloc {
 namespace {
 
@@ -13,16 +15,6 @@ OdometryCalibrationOptions enabled() {
   OdometryCalibrationOptions o;
   o.enabled = true;
   return o;
-}
-
-// A route of 5 m legs with turns, the true increments of each leg.
-std::vector<Pose2> route(int legs) {
-  std::vector<Pose2> out;
-  for (int i = 0; i < legs; ++i) {
-    const double turn = (i % 4 == 3) ? deg2rad(90.0) : (i % 4 == 1 ? deg2rad(-30.0) : 0.0);
-    out.push_back({5.0 * std::cos(0.5 * turn), 5.0 * std::sin(0.5 * turn), turn});
-  }
-  return out;
 }
 
 // What biased wheel odometry reports for a true increment: it sees `drift` rad/m less heading change
@@ -41,7 +33,7 @@ TEST(OdometryCalibration, LearnsDriftAndTurnScaleFromNoisyEstimates) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, deg2rad(0.5));
   Pose2 truth, dead_reckoned;
-  for (const Pose2& step : route(40)) {
+  for (const Pose2& step : test::calibration_route(40)) {
     truth = truth.compose(step);
     dead_reckoned = dead_reckoned.compose(cal.correct(biased(step, drift, turn_scale)));
     cal.observe({truth.x, truth.y, wrap_angle(truth.theta + noise(rng))}, deg2rad(0.5), true, false);

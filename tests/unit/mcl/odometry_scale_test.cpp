@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "tests/unit/mcl/test_route.hpp"
+
 namespace lineloc {
 namespace {
 
@@ -13,16 +15,6 @@ OdometryScaleOptions scale_on() {
   OdometryScaleOptions o;
   o.enabled = true;
   return o;
-}
-
-// A route of 5 m legs with turns: the true increment of each leg.
-std::vector<Pose2> scale_route(int legs) {
-  std::vector<Pose2> out;
-  for (int i = 0; i < legs; ++i) {
-    const double turn = (i % 4 == 3) ? deg2rad(90.0) : (i % 4 == 1 ? deg2rad(-30.0) : 0.0);
-    out.push_back({5.0 * std::cos(0.5 * turn), 5.0 * std::sin(0.5 * turn), turn});
-  }
-  return out;
 }
 
 // What odometry with tyres `scale` too small reports: every distance 1 / (1 + scale) of the truth.
@@ -38,7 +30,7 @@ TEST(OdometryScale, LearnsTheScaleFromNoisyEstimates) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 0.1);
   Pose2 truth;
-  for (const Pose2& step : scale_route(60)) {
+  for (const Pose2& step : test::calibration_route(60)) {
     truth = truth.compose(step);
     cal.correct(odometry_scaled(step, scale));
     cal.observe({truth.x + noise(rng), truth.y + noise(rng), truth.theta}, kEstimateCov / 4, true, false);
