@@ -15,12 +15,14 @@
 namespace lineloc {
 
 struct MotionNoise {
-  double x_per_metre = 0.05;           // metres of sigma along the robot's x per sqrt(metre) travelled
-  double y_per_metre = 0.05;           // metres of sigma along y per sqrt(metre) travelled
-  double theta_deg_per_metre = 1.0;    // degrees of sigma per sqrt(metre) travelled
-  double theta_deg_per_degree = 0.05;  // degrees of sigma per degree turned
-  double min_xy = 0.02;                // metres, any motion
-  double min_theta_deg = 0.2;          // degrees, any motion
+  double x_per_metre = 0.05;         // metres of sigma along the robot's x per sqrt(metre) travelled
+  double y_per_metre = 0.05;         // metres of sigma along y per sqrt(metre) travelled
+  double theta_deg_per_metre = 1.0;  // degrees of sigma per sqrt(metre) travelled
+  // Degrees of sigma per degree turned: a track-width error of a percent or two (the heading calibration
+  // learns the systematic part). 0.05 until session 30; 0.02 gained kidnap k14 and k20 (BENCHMARKS.md).
+  double theta_deg_per_degree = 0.02;
+  double min_xy = 0.02;        // metres, any motion
+  double min_theta_deg = 0.2;  // degrees, any motion
 };
 
 Status validate(const MotionNoise& noise);
