@@ -19,7 +19,8 @@ struct MotionNoise {
   double y_per_metre = 0.05;         // metres of sigma along y per sqrt(metre) travelled
   double theta_deg_per_metre = 1.0;  // degrees of sigma per sqrt(metre) travelled
   // Degrees of sigma per degree turned: a track-width error of a percent or two (the heading calibration
-  // learns the systematic part). 0.05 until session 30; 0.02 gained kidnap k14 and k20 (BENCHMARKS.md).
+  // learns the systematic part). 0.05 until session 30; 0.02 lost nothing measured, and its kidnap gain
+  // at filter seed 1 is within the filter's own variation (BENCHMARKS.md, session 30).
   double theta_deg_per_degree = 0.02;
   double min_xy = 0.02;        // metres, any motion
   double min_theta_deg = 0.2;  // degrees, any motion
